@@ -1,0 +1,1 @@
+"""Bundled instances in the project's own CSV format (read with :func:`uavplan.load`)."""

@@ -1,0 +1,148 @@
+"""Candidate arcs: every ordered pair of points whose straight leg could ever be flown.
+
+On arrival at a point both errors are at least ``delta`` times the last leg, so a leg into a
+point ``j`` longer than ``min(limits(j)) / delta`` can never be feasible (see
+:meth:`Parameters.max_leg`). All other ordered pairs ``(i, j)`` with ``i != j``, ``j`` not the
+start and ``i`` not the end are candidate arcs. They are found with a k-d tree (no dense n x n
+matrix is ever formed) and stored in compressed sparse row form, sorted by tail then head.
+
+Leg lengths are computed by :func:`leg_lengths` with one fixed operation order, so every part of
+the package that measures a leg gets the same floating-point number.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import TYPE_CHECKING
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import dijkstra
+from scipy.spatial import cKDTree
+
+from .kinds import Kind
+
+if TYPE_CHECKING:
+    from .instance import Instance
+
+
+def leg_lengths(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Return the Euclidean lengths (m) of the legs from rows of ``a`` to rows of ``b``."""
+    d = np.asarray(b, dtype=float) - np.asarray(a, dtype=float)
+    d0, d1, d2 = d[..., 0], d[..., 1], d[..., 2]
+    return np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+
+
+@dataclass(frozen=True, eq=False)
+class CandidateArcs:
+    """Sparse candidate arcs of an instance in CSR form.
+
+    Attributes
+    ----------
+    indptr, heads, lengths
+        Arcs leaving row ``i`` are ``heads[indptr[i]:indptr[i + 1]]`` with leg lengths (m)
+        ``lengths[indptr[i]:indptr[i + 1]]``.
+    tails
+        Tail row of every arc (the expanded ``indptr``), aligned with ``heads``.
+    start, end
+        Rows of A and B.
+    """
+
+    indptr: np.ndarray
+    heads: np.ndarray
+    lengths: np.ndarray
+    tails: np.ndarray
+    start: int
+    end: int
+
+    @classmethod
+    def build(cls, instance: Instance) -> CandidateArcs:
+        """Find the candidate arcs of ``instance`` with :class:`scipy.spatial.cKDTree`."""
+        params, coords, kinds = instance.params, instance.coords, instance.kinds
+        n = instance.n
+        cap = np.empty(n)
+        for kind in (Kind.VERTICAL, Kind.HORIZONTAL, Kind.END):
+            cap[kinds == kind] = params.max_leg(kind)
+        cap[kinds == Kind.START] = -1.0  # nothing flies into A
+        tree = cKDTree(coords)
+        # The tree's own distances are only used to find pairs; lengths are recomputed below.
+        slack = 1.0 + 1e-9
+        radius = float(cap.max()) * slack
+        corr_cap = max(params.max_leg(Kind.VERTICAL), params.max_leg(Kind.HORIZONTAL))
+        pairs = tree.query_pairs(min(corr_cap, radius) * slack, output_type="ndarray")
+        tails = np.concatenate([pairs[:, 0], pairs[:, 1]])
+        heads = np.concatenate([pairs[:, 1], pairs[:, 0]])
+        end = instance.end
+        if params.max_leg(Kind.END) > corr_cap:
+            near_end = np.asarray(tree.query_ball_point(coords[end], radius), dtype=np.int64)
+            near_end = near_end[near_end != end]
+            tails = np.concatenate([tails, near_end])
+            heads = np.concatenate([heads, np.full(near_end.size, end, dtype=np.int64)])
+        pair = np.unique(tails.astype(np.int64) * n + heads.astype(np.int64))
+        tails, heads = pair // n, pair % n
+        keep = (heads != instance.start) & (tails != end)
+        tails, heads = tails[keep], heads[keep]
+        lengths = leg_lengths(coords[tails], coords[heads])
+        keep = lengths <= cap[heads]
+        tails, heads, lengths = tails[keep], heads[keep], lengths[keep]
+        indptr = np.zeros(n + 1, dtype=np.int64)
+        np.add.at(indptr, tails + 1, 1)
+        np.cumsum(indptr, out=indptr)
+        arrays = [indptr, heads.astype(np.int64), lengths, tails.astype(np.int64)]
+        for a in arrays:
+            a.setflags(write=False)
+        return cls(*arrays, start=instance.start, end=end)
+
+    @property
+    def count(self) -> int:
+        """Number of candidate arcs."""
+        return int(self.heads.size)
+
+    def out(self, i: int) -> slice:
+        """Slice of the arcs leaving row ``i``."""
+        return slice(int(self.indptr[i]), int(self.indptr[i + 1]))
+
+    @cached_property
+    def matrix(self) -> sp.csr_matrix:
+        """The arcs as a sparse matrix of leg lengths (explicit entries only)."""
+        n = self.indptr.size - 1
+        return sp.csr_matrix((self.lengths, self.heads, self.indptr), shape=(n, n))
+
+    @cached_property
+    def distance_to_end(self) -> np.ndarray:
+        """Shortest length (m) from each row to B over candidate arcs; ``inf`` if none.
+
+        Errors are ignored, so this is a lower bound on the length still to fly from any row,
+        never smaller than the straight distance to B.
+        """
+        dist = dijkstra(self.matrix.T.tocsr(), directed=True, indices=self.end)
+        dist.setflags(write=False)
+        return dist
+
+    @cached_property
+    def distance_from_start(self) -> np.ndarray:
+        """Shortest length (m) from A to each row over candidate arcs; ``inf`` if none."""
+        dist = dijkstra(self.matrix, directed=True, indices=self.start)
+        dist.setflags(write=False)
+        return dist
+
+
+def reachability_issue(instance: Instance) -> str | None:
+    """Return why no path from A to B can exist under the leg-length limits, or ``None``.
+
+    A leg into a point can never exceed :meth:`Parameters.max_leg` of its kind; if no chain of
+    such legs joins A to B, every path is infeasible whatever the corrections, and this says so.
+    A ``None`` answer does not promise a feasible path: the accumulated errors may still rule
+    every chain out, which only the solvers can tell.
+    """
+    arcs = instance.arcs
+    if np.isfinite(arcs.distance_to_end[instance.start]):
+        return None
+    p = instance.params
+    return (
+        "these thresholds make A -> B impossible: legs into vertical points are at most "
+        f"{p.max_leg(Kind.VERTICAL):g} m, into horizontal points at most "
+        f"{p.max_leg(Kind.HORIZONTAL):g} m and into B at most {p.max_leg(Kind.END):g} m, "
+        "and no chain of such legs joins A to B"
+    )

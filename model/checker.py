@@ -1,0 +1,191 @@
+"""The independent trajectory checker for Problem 1.
+
+Every path any method returns is passed through :func:`check` before it is reported. The checker
+re-derives everything from the instance alone -- it shares no code with the solvers -- so that it
+can catch their bugs. It follows the model literally:
+
+* the path is a list of point numbers that starts at A, ends at B, uses existing points and
+  visits no point twice;
+* both errors start at 0 at A and grow by ``delta`` per metre along each straight leg, whose
+  length is ``sqrt(dx*dx + dy*dy + dz*dz)`` (the same operation order as
+  :func:`uavplan.model.leg_lengths`, so both give the same double);
+* on arrival at a vertical point ``v <= alpha1`` and ``h <= alpha2`` are required, then
+  ``v := 0``; at a horizontal point ``v <= beta1`` and ``h <= beta2``, then ``h := 0``;
+* on arrival at B ``v < theta`` and ``h < theta`` (strict).
+
+After a violation the table goes on as if the correction had been made, so that one check lists
+every violation; the path is feasible only if there is none.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import pandas as pd
+
+from .instance import Instance
+from .kinds import Kind
+
+
+@dataclass(frozen=True)
+class Leg:
+    """One leg of a checked path: errors are those on arrival, before any correction."""
+
+    source: int
+    target: int
+    kind: str
+    length: float
+    v: float
+    h: float
+    v_limit: float
+    h_limit: float
+    v_slack: float
+    h_slack: float
+    violation: str
+
+
+@dataclass(frozen=True)
+class CheckReport:
+    """Outcome of :func:`check`.
+
+    Attributes
+    ----------
+    path
+        The point numbers checked.
+    feasible
+        True if the path breaks no rule.
+    length
+        Total length flown (m), summed over the legs that could be measured.
+    corrections
+        Number of correction points visited (A and B excluded).
+    legs
+        One :class:`Leg` per leg.
+    violations
+        Every broken rule, in path order, one sentence each.
+    """
+
+    path: tuple[int, ...]
+    feasible: bool
+    length: float
+    corrections: int
+    legs: tuple[Leg, ...] = field(repr=False)
+    violations: tuple[str, ...]
+
+    @property
+    def first_violation(self) -> str | None:
+        """The first broken rule, or ``None`` for a feasible path."""
+        return self.violations[0] if self.violations else None
+
+    def table(self) -> pd.DataFrame:
+        """The per-leg table as a :class:`pandas.DataFrame`."""
+        return pd.DataFrame([asdict(leg) for leg in self.legs], columns=list(Leg.__annotations__))
+
+    def as_dict(self) -> dict[str, Any]:
+        """A JSON-ready mapping."""
+        return {
+            "path": list(self.path),
+            "feasible": self.feasible,
+            "length": self.length,
+            "corrections": self.corrections,
+            "violations": list(self.violations),
+            "legs": [asdict(leg) for leg in self.legs],
+        }
+
+    def summary(self) -> str:
+        """A human-readable report: the table, the totals and the verdict."""
+        lines = []
+        if self.legs:
+            lines.append(self.table().to_string(index=False, float_format=lambda x: f"{x:.4f}"))
+        verdict = "feasible" if self.feasible else f"INFEASIBLE: {self.first_violation}"
+        lines.append(
+            f"length {self.length:.4f} m, {self.corrections} corrections, {verdict}"
+        )
+        if len(self.violations) > 1:
+            lines.extend(f"  - {v}" for v in self.violations)
+        return "\n".join(lines)
+
+
+def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
+    """Check a Problem 1 path given as point numbers from A to B.
+
+    Parameters
+    ----------
+    instance
+        The instance the path is meant for.
+    path
+        Point numbers in flight order.
+
+    Returns
+    -------
+    CheckReport
+        The per-leg table, the totals and every violation.
+    """
+    ids = [int(p) for p in path]
+    violations: list[str] = []
+    unknown = [p for p in ids if not instance.has_id(p)]
+    if len(ids) < 2:
+        violations.append("a path needs at least the start A and the end B")
+    for p in unknown:
+        violations.append(f"point {p} does not exist")
+    if unknown or len(ids) < 2:
+        return CheckReport(tuple(ids), False, 0.0, 0, (), tuple(violations))
+
+    rows = [instance.row_of(p) for p in ids]
+    kinds = [instance.kind(r) for r in rows]
+    if kinds[0] is not Kind.START:
+        violations.append(f"the path starts at point {ids[0]}, not at the start A")
+    if kinds[-1] is not Kind.END:
+        violations.append(f"the path ends at point {ids[-1]}, not at the end B")
+    seen: set[int] = set()
+    for p in ids:
+        if p in seen:
+            violations.append(f"point {p} is visited more than once")
+        seen.add(p)
+    for pos, (p, kind) in enumerate(zip(ids, kinds)):
+        if kind is Kind.START and pos != 0:
+            violations.append(f"the start A (point {p}) appears inside the path")
+        if kind is Kind.END and pos != len(ids) - 1:
+            violations.append(f"the end B (point {p}) appears inside the path")
+
+    prm = instance.params
+    limits = {
+        Kind.VERTICAL: (prm.alpha1, prm.alpha2),
+        Kind.HORIZONTAL: (prm.beta1, prm.beta2),
+        Kind.END: (prm.theta, prm.theta),
+    }
+    coords = instance.coords
+    v = h = total = 0.0
+    legs = []
+    for a, b, pa, pb, kind in zip(rows, rows[1:], ids, ids[1:], kinds[1:]):
+        dx = float(coords[b, 0]) - float(coords[a, 0])
+        dy = float(coords[b, 1]) - float(coords[a, 1])
+        dz = float(coords[b, 2]) - float(coords[a, 2])
+        d = math.sqrt(dx * dx + dy * dy + dz * dz)
+        total += d
+        v += prm.delta * d
+        h += prm.delta * d
+        broken = []
+        if kind is Kind.START:
+            v_lim = h_lim = math.nan
+        else:
+            v_lim, h_lim = limits[kind]
+            strict = kind is Kind.END
+            for name, err, lim in (("vertical", v, v_lim), ("horizontal", h, h_lim)):
+                if (err >= lim) if strict else (err > lim):
+                    rel = "<" if strict else "<="
+                    broken.append(
+                        f"{name} error {err:.6f} on arrival at {kind.label} point {pb} "
+                        f"breaks the limit {rel} {lim:g}"
+                    )
+        violations.extend(broken)
+        legs.append(Leg(pa, pb, kind.label, d, v, h, v_lim, h_lim, v_lim - v, h_lim - h,
+                        "; ".join(broken)))
+        if kind is Kind.VERTICAL:
+            v = 0.0
+        elif kind is Kind.HORIZONTAL:
+            h = 0.0
+    corrections = sum(k in (Kind.VERTICAL, Kind.HORIZONTAL) for k in kinds)
+    return CheckReport(tuple(ids), not violations, total, corrections, tuple(legs),
+                       tuple(violations))

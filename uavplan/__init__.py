@@ -1,0 +1,45 @@
+"""uavplan: UAV trajectories under positioning-error correction constraints, solved exactly.
+
+The public API::
+
+    import uavplan
+    inst = uavplan.load("dataset1")            # a bundled name or a file
+    result = uavplan.solve(inst, method="label", objective="pareto")
+    print(result.summary())
+    report = uavplan.check(inst, result.front[0].path)
+"""
+
+from .model import (
+    DATASET_PARAMETERS,
+    CheckReport,
+    Instance,
+    InstanceError,
+    Kind,
+    Parameters,
+    bundled_names,
+    check,
+    load,
+    write_instance,
+)
+from .solvers import CertificationError, CheckerRejected, FrontPoint, Result, Status, solve
+
+__all__ = [
+    "DATASET_PARAMETERS",
+    "CertificationError",
+    "CheckReport",
+    "CheckerRejected",
+    "FrontPoint",
+    "Instance",
+    "InstanceError",
+    "Kind",
+    "Parameters",
+    "Result",
+    "Status",
+    "bundled_names",
+    "check",
+    "load",
+    "solve",
+    "write_instance",
+]
+
+__version__ = "0.1.0"
