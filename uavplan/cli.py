@@ -1,0 +1,160 @@
+"""The ``uavplan`` command line: ``solve``, ``check`` and ``convert``.
+
+Exit codes: 0 success (``check``: feasible), 1 no feasible path / infeasible path, 2 bad input
+or usage (one line on stderr, nothing written).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+from typing import NoReturn
+
+from .model import (
+    DATASET_PARAMETERS,
+    Instance,
+    InstanceError,
+    check,
+    load,
+    write_instance,
+)
+from .model.io import REQUIRED_PARAMETERS
+from .solvers import METHODS, OBJECTIVES, Status, solve
+
+
+class UsageError(Exception):
+    """Bad usage; the message is printed as one line and the exit code is 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(message)
+
+
+def _add_instance_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("instance", nargs="?", default="dataset1",
+                   help="bundled name (dataset1, dataset2) or a contest CSV/XLSX or own CSV file "
+                   "(default: dataset1)")
+    g = p.add_argument_group("parameters (for contest files, or to override a file's)")
+    g.add_argument("--params", choices=sorted(DATASET_PARAMETERS),
+                   help="parameter set of a reference data set")
+    for name in REQUIRED_PARAMETERS:
+        g.add_argument(f"--{name}", type=float, metavar="X")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``uavplan``."""
+    parser = _Parser(prog="uavplan", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    s = sub.add_parser("solve", help="exact Problem 1 front (label-setting, MILP or both)")
+    _add_instance_args(s)
+    s.add_argument("--method", choices=METHODS, default="label",
+                   help="label: label-setting; milp: big-M MILP on HiGHS; certify: both, "
+                   "which must agree (default: label)")
+    s.add_argument("--objective", choices=OBJECTIVES, default="pareto")
+    stop = s.add_argument_group("stopping criteria")
+    stop.add_argument("--time-limit", type=float, metavar="S", help="wall-clock seconds")
+    s.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    s.add_argument("--plot", metavar="FILE.png", help="write a figure of the front's paths")
+    s.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+
+    c = sub.add_parser("check", help="check a path with the independent checker")
+    _add_instance_args(c)
+    c.add_argument("--path", required=True, help="point numbers, comma-separated: 0,503,...,612")
+    c.add_argument("--json", action="store_true")
+
+    v = sub.add_parser("convert", help="write an instance in the project's own CSV format")
+    _add_instance_args(v)
+    v.add_argument("-o", "--output", required=True, metavar="FILE.csv")
+    return parser
+
+
+def _instance(args: argparse.Namespace) -> Instance:
+    overrides = {k: getattr(args, k) for k in REQUIRED_PARAMETERS if getattr(args, k) is not None}
+    return load(args.instance, params=args.params, **overrides)
+
+
+def _writable(path: str, suffix: str) -> None:
+    target = Path(path)
+    if target.suffix.lower() != suffix:
+        raise UsageError(f"{path}: the file name must end in {suffix}")
+    if not target.parent.is_dir():
+        raise UsageError(f"{path}: folder {str(target.parent)!r} does not exist")
+
+
+def _parse_path(text: str) -> list[int]:
+    try:
+        return [int(p) for p in text.split(",") if p.strip()]
+    except ValueError:
+        raise UsageError(f"--path: expected comma-separated point numbers, got {text!r}") from None
+
+
+def _solve(args: argparse.Namespace) -> int:
+    if args.time_limit is not None and not (args.time_limit > 0 and math.isfinite(args.time_limit)):
+        raise UsageError("--time-limit: must be a positive number of seconds")
+    if args.plot:
+        _writable(args.plot, ".png")
+    instance = _instance(args)
+    quiet = args.quiet
+
+    def progress(msg: str) -> None:
+        if not quiet:
+            print(msg, file=sys.stderr, flush=True)
+
+    result = solve(instance, method=args.method, objective=args.objective,
+                   time_limit=args.time_limit, progress=progress)
+    if args.plot and result.front:
+        from .plotting import plot_paths
+
+        plot_paths(instance, [p.report for p in result.front],
+                   f"{instance.name}: Problem 1 front ({result.method})", args.plot)
+    if args.json:
+        print(json.dumps(result.as_dict()))
+    else:
+        print(result.summary())
+        if result.status is Status.OPTIMAL:
+            how = ("certified: label-setting and the MILP agree on every point"
+                   if result.method == "certify" else
+                   f"proved optimal by {result.method}; --method certify cross-checks it with "
+                   "the other exact method")
+            print(how)
+        if args.plot and result.front:
+            print(f"figure written to {args.plot}")
+    return 0 if result.front else 1
+
+
+def _check(args: argparse.Namespace) -> int:
+    path = _parse_path(args.path)
+    instance = _instance(args)
+    report = check(instance, path)
+    if args.json:
+        print(json.dumps(report.as_dict()))
+    else:
+        print(report.summary())
+    return 0 if report.feasible else 1
+
+
+def _convert(args: argparse.Namespace) -> int:
+    _writable(args.output, ".csv")
+    instance = _instance(args)
+    write_instance(instance, args.output)
+    print(f"{instance!r} written to {args.output}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the exit code."""
+    try:
+        args = build_parser().parse_args(argv)
+        return {"solve": _solve, "check": _check, "convert": _convert}[args.command](args)
+    except (UsageError, InstanceError) as exc:
+        print(f"uavplan: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,88 @@
+"""Figures: the points and paths in 3-D, and the error sawtooth along each path."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ..model import CheckReport, Instance, Kind  # noqa: E402
+
+_STYLE = {
+    Kind.VERTICAL: dict(c="tab:blue", s=4, label="vertical correction"),
+    Kind.HORIZONTAL: dict(c="tab:orange", s=4, label="horizontal correction"),
+    Kind.START: dict(c="green", s=60, marker="^", label="A"),
+    Kind.END: dict(c="red", s=60, marker="s", label="B"),
+}
+
+
+def sawtooth(report: CheckReport) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Return flown distance (m) and the vertical and horizontal errors along a checked path,
+    as polylines with a vertical drop at every correction."""
+    s, v, h = [0.0], [0.0], [0.0]
+    dist = 0.0
+    for leg in report.legs:
+        dist += leg.length
+        s.append(dist)
+        v.append(leg.v)
+        h.append(leg.h)
+        if leg.kind in ("vertical", "horizontal"):
+            s.append(dist)
+            v.append(0.0 if leg.kind == "vertical" else leg.v)
+            h.append(0.0 if leg.kind == "horizontal" else leg.h)
+    return np.array(s), np.array(v), np.array(h)
+
+
+def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path: str) -> None:
+    """Draw the instance, the given checked paths and their error sawtooth into a PNG file.
+
+    The file is written atomically: it appears complete or not at all.
+    """
+    rows = max(len(reports), 1)
+    fig = plt.figure(figsize=(14, max(5.0, 3.2 * rows)))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    xyz = instance.coords / 1000.0
+    for kind, style in _STYLE.items():
+        sel = instance.kinds == kind
+        ax.scatter(xyz[sel, 0], xyz[sel, 1], xyz[sel, 2], depthshade=False, **style)
+    for report in reports:
+        pts = xyz[[instance.row_of(p) for p in report.path]]
+        ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=1.8,
+                label=f"{report.corrections} corr., {report.length / 1000:.3f} km")
+    ax.set_xlabel("x (km)")
+    ax.set_ylabel("y (km)")
+    ax.set_zlabel("z (km)")
+    ax.set_title(title)
+    ax.legend(loc="upper left", fontsize=7)
+    for r, report in enumerate(reports):
+        sub = fig.add_subplot(rows, 2, 2 * r + 2)
+        s, v, h = sawtooth(report)
+        sub.plot(s / 1000, v, color="tab:blue", lw=1.2, label="vertical error v")
+        sub.plot(s / 1000, h, color="tab:orange", lw=1.2, label="horizontal error h")
+        dist = 0.0
+        for leg in report.legs:
+            dist += leg.length
+            for lim, color in ((leg.v_limit, "tab:blue"), (leg.h_limit, "tab:orange")):
+                sub.hlines(lim, dist / 1000 - 1.5, dist / 1000, colors=color, lw=2.5, alpha=0.5)
+        sub.set_xlabel("distance flown (km)")
+        sub.set_ylabel("error (units)")
+        sub.set_title(f"{report.corrections} corrections, {report.length:.1f} m "
+                      "(bars: limits at each arrival)", fontsize=9)
+        sub.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    target = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".png")
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=110, format="png")
+        os.replace(tmp, target)
+    finally:
+        plt.close(fig)
+        if os.path.exists(tmp):
+            os.unlink(tmp)
