@@ -141,7 +141,7 @@ def reachability_issue(instance: Instance) -> str | None:
         return None
     p = instance.params
     return (
-        "these thresholds make A -> B impossible: legs into vertical points are at most "
+        "A -> B is impossible under these thresholds: legs into vertical points are at most "
         f"{p.max_leg(Kind.VERTICAL):g} m, into horizontal points at most "
         f"{p.max_leg(Kind.HORIZONTAL):g} m and into B at most {p.max_leg(Kind.END):g} m, "
         "and no chain of such legs joins A to B"

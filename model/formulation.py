@@ -118,28 +118,6 @@ class MilpData:
             rows.append(succ[rows[-1]])
         return rows
 
-    def start_vector(self, instance: Instance, rows: list[int]) -> np.ndarray:
-        """A full feasible column vector for the path ``rows`` (a MIP start)."""
-        x = np.zeros(self.shape[1])
-        arc_of = {(t, h): c for c, (t, h) in enumerate(zip(self.arc_tail.tolist(),
-                                                            self.arc_head.tolist()))}
-        delta = instance.params.delta
-        v = h = 0.0
-        for a, b in zip(rows, rows[1:]):
-            if (a, b) not in arc_of:
-                raise KeyError(f"no candidate arc from row {a} to row {b}")
-            c = arc_of[(a, b)]
-            x[c] = 1.0
-            d = float(instance.arcs.lengths[c])
-            v, h = v + delta * d, h + delta * d
-            x[self.p_col[b]], x[self.q_col[b]] = v, h
-            kind = instance.kind(b)
-            if kind is Kind.VERTICAL:
-                v = 0.0
-            elif kind is Kind.HORIZONTAL:
-                h = 0.0
-        return x
-
 
 def build_milp(instance: Instance) -> MilpData:
     """Build the big-M MILP of the module docstring over the candidate arcs of ``instance``."""

@@ -8,7 +8,10 @@ Objectives
 The MILP front is found by the ε-constraint method: ``k_min`` = fewest corrections, ``L*`` =
 shortest length at any count, then for ``k = k_min, k_min + 1, ...`` the shortest path with at
 most ``k`` corrections, until it reaches ``L*``; a ``k`` whose length does not beat ``k - 1`` is
-not a front point. Each solve after the first gets the previous point's path as a MIP start.
+not a front point.
+No MIP start is passed: with HiGHS 1.16 a MIP start combined with presolve can end a solve
+at the start's value, reported as optimal, while a shorter path exists (seen on a 42-point
+instance). The certification path must not depend on it.
 
 Every path any method returns goes through :func:`uavplan.solvers.result.certified_point`, that
 is through the independent checker, before it is reported.
@@ -19,9 +22,10 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from typing import Any
 
 from ..model import Instance, reachability_issue
-from .highs import HighsMilp
+from .highs import HighsMilp, MilpSolve
 from .labeling import label_front
 from .result import FrontPoint, Result, Status, certified_point
 
@@ -113,21 +117,26 @@ def _milp(
     deadline = math.inf if time_limit is None else began + time_limit
     model = HighsMilp(instance)
     solves: list[dict] = []
-    rows_of = lambda s: model.data.path_rows(s.x, instance.start)  # noqa: E731
+    chain_bound = float(instance.arcs.distance_to_end[instance.start])
 
-    def run(what: str, **kw: float | list[int] | None):
+    def rows_of(s: MilpSolve) -> list[int]:
+        return model.data.path_rows(s.x, instance.start)
+
+    def run(what: str, **kw: Any) -> MilpSolve:
         left = deadline - time.perf_counter()
-        s = model.solve(what, time_limit=None if math.isinf(left) else left, **kw)  # type: ignore[arg-type]
-        solves.append({"objective": what, **{k: v for k, v in kw.items() if k != "start"},
+        s = model.solve(what, time_limit=None if math.isinf(left) else left, **kw)
+        solves.append({"objective": what, **kw,
                        "status": s.status, "value": s.objective, "bound": s.bound,
                        "nodes": s.nodes, "runtime_s": s.runtime})
         say(f"  HiGHS min {what} {kw.get('max_corrections', '')}: {s.status}, "
             f"{s.objective:.4f} in {s.runtime:.1f} s")
         return s
 
-    def point(s, k_bound: float | None = None) -> FrontPoint:
+    def point(s: MilpSolve) -> FrontPoint:
         status = Status.OPTIMAL if s.status == "optimal" else Status.TIME_LIMIT
-        return certified_point(instance, instance.ids_of(rows_of(s)), status, s.bound, "milp")
+        # A corrections solve bounds corrections, not length: fall back to the chain bound.
+        bound = s.bound if s.objective_name == "length" else chain_bound
+        return certified_point(instance, instance.ids_of(rows_of(s)), status, bound, "milp")
 
     def done(points: list[FrontPoint], status: Status, reason: str | None = None) -> Result:
         return Result(instance.name, "milp", objective, points, status,
@@ -144,23 +153,21 @@ def _milp(
                     "were proved")
     k_min = round(first.objective)
     if objective == "min-corrections":
-        s = run("length", max_corrections=k_min, start=rows_of(first))
+        s = run("length", max_corrections=k_min)
         return done([point(s)], _overall([s]))
-    shortest = run("length", start=rows_of(first))
+    shortest = run("length")
     if shortest.status != "optimal":
         return done([point(shortest)] if shortest.x is not None else [], Status.TIME_LIMIT,
                     "time limit reached before the shortest length was proved")
     if objective == "min-length":
-        lex = run("corrections", max_length=shortest.objective * (1 + 1e-9) + 1e-6,
-                  start=rows_of(shortest))
-        s = run("length", max_corrections=round(lex.objective), start=rows_of(lex))
+        lex = run("corrections", max_length=shortest.objective * (1 + 1e-9) + 1e-6)
+        s = run("length", max_corrections=round(lex.objective))
         return done([point(s)], _overall([lex, s]))
     points: list[FrontPoint] = []
     statuses = []
-    start = rows_of(first)
     k = k_min
     while True:
-        s = run("length", max_corrections=k, start=start)
+        s = run("length", max_corrections=k)
         statuses.append(s)
         if s.x is None:
             break
@@ -171,12 +178,11 @@ def _milp(
             points.append(p)
         if s.status != "optimal" or same_length(p.length, shortest.objective):
             break
-        start = list(map(instance.row_of, p.path))
         k += 1
     return done(points, _overall(statuses))
 
 
-def _overall(solves: list) -> Status:
+def _overall(solves: list[MilpSolve]) -> Status:
     return Status.OPTIMAL if all(s.status == "optimal" for s in solves) else Status.TIME_LIMIT
 
 

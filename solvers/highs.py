@@ -55,10 +55,12 @@ def _quiet_stdout() -> Iterator[None]:
 class MilpSolve:
     """Outcome of one MILP solve.
 
-    ``status`` is ``"optimal"``, ``"time_limit"`` or ``"infeasible"``; ``objective`` is the
-    incumbent's value (``inf`` without one), ``bound`` the proved dual bound.
+    ``objective_name`` is ``"length"`` or ``"corrections"``; ``status`` is ``"optimal"``,
+    ``"time_limit"`` or ``"infeasible"``; ``objective`` is the incumbent's value (``inf``
+    without one), ``bound`` the proved dual bound.
     """
 
+    objective_name: str
     status: str
     objective: float
     bound: float
@@ -116,12 +118,11 @@ class HighsMilp:
         max_corrections: float = math.inf,
         max_length: float = math.inf,
         time_limit: float | None = None,
-        start: list[int] | None = None,
     ) -> MilpSolve:
         """Minimise ``"length"`` or ``"corrections"`` under the ε bound ``max_corrections``.
 
         ``max_length`` adds the objective cutoff for the corrections objective (length at most
-        that, m). ``start`` is a feasible path (rows) handed to HiGHS as a MIP start.
+        that, m).
         """
         h, data = self.highs, self.data
         cost = data.length if objective == "length" else data.corrections
@@ -130,10 +131,6 @@ class HighsMilp:
         h.changeRowBounds(data.eps_row, -highspy.kHighsInf, upper)
         self._set_length_cap(max_length)
         h.setOptionValue("time_limit", math.inf if time_limit is None else max(time_limit, 0.01))
-        if start is not None:
-            sol = highspy.HighsSolution()
-            sol.col_value = data.start_vector(self.instance, start).tolist()
-            h.setSolution(sol)
         began = time.perf_counter()
         h.run()
         runtime = time.perf_counter() - began
@@ -152,7 +149,7 @@ class HighsMilp:
         obj = float(info.objective_function_value) if found else math.inf
         bound = float(info.mip_dual_bound) if tag != "infeasible" else math.inf
         gap = float(info.mip_gap) if found else math.inf
-        return MilpSolve(tag, obj, bound, gap, int(info.mip_node_count), runtime, x)
+        return MilpSolve(objective, tag, obj, bound, gap, int(info.mip_node_count), runtime, x)
 
     def _set_length_cap(self, max_length: float) -> None:
         """Keep one extra row ``length <= max_length``, added on first use."""

@@ -129,7 +129,9 @@ class Result:
         """The front as a table, for humans."""
         head = f"{self.instance}: Problem 1, method {self.method}, objective {self.objective}"
         if not self.front:
-            return f"{head}\nno feasible path ({self.status.value}): {self.reason}"
+            what = ("infeasible" if self.status is Status.INFEASIBLE
+                    else f"no path found ({self.status.value})")
+            return f"{head}\n{what}: {self.reason}"
         rows = [f"{'corrections':>11}  {'length (m)':>14}  {'bound (m)':>14}  {'status':<10}  path"]
         for p in self.front:
             bound = f"{p.bound:14.4f}" if math.isfinite(p.bound) else f"{'-':>14}"
