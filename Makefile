@@ -15,7 +15,7 @@ $(STAMP): $(BIN)/python pyproject.toml
 	touch $(STAMP)
 
 demo: $(STAMP)
-	$(BIN)/uavplan solve dataset1 --method both --plot demo-front.png
+	$(BIN)/uavplan solve dataset1 --method certify --plot demo-front.png
 
 test: $(STAMP)
 	$(BIN)/python -m pytest

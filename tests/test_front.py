@@ -5,7 +5,7 @@ import pytest
 from conftest import random_instance
 from numpy.testing import assert_allclose
 
-from uavplan.model import check
+from uavplan.model import check, load
 from uavplan.solvers import CheckerRejected, Status, certified_point, solve
 
 # Both label-setting and the MILP on HiGHS give these (asserted below for each method).
@@ -64,6 +64,26 @@ def test_label_equals_milp_on_random_instances(seed, n, size):
     assert label.status is milp.status
     assert [p.corrections for p in label.front] == [p.corrections for p in milp.front]
     assert_allclose([p.length for p in label.front], [p.length for p in milp.front], rtol=1e-9)
+
+
+# The data sets under tighter thresholds: long fronts, an infeasible case, and a front that
+# skips a count (data set 1 here: 15 and 17 corrections, 16 buys nothing).
+VARIANTS = [("dataset2", dict(alpha2=8, beta1=11, theta=12)),
+            ("dataset2", dict(alpha2=8, beta1=11, theta=20)),
+            ("dataset2", dict(alpha2=7, beta1=10, theta=15)),
+            ("dataset1", dict(alpha2=10, beta1=10, theta=15))]
+
+
+@pytest.mark.parametrize(("name", "overrides"), VARIANTS)
+def test_label_equals_milp_under_other_thresholds(name, overrides):
+    """Both methods agree on the data sets with tightened limits (15-20 corrections or none)."""
+    inst = load(name, **overrides)
+    label, milp = solve(inst, method="label"), solve(inst, method="milp")
+    assert label.status is milp.status
+    assert [p.corrections for p in label.front] == [p.corrections for p in milp.front]
+    assert_allclose([p.length for p in label.front], [p.length for p in milp.front], rtol=1e-9)
+    if name == "dataset1":
+        assert [p.corrections for p in label.front] == [15, 17]
 
 
 def test_random_instances_are_not_trivial():

@@ -1,0 +1,140 @@
+"""Tests of the command line: exit codes, JSON shape, errors, files, and an installed wheel."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+UAVPLAN = str(Path(sys.executable).parent / "uavplan")
+D1_PATH = "0,503,294,91,607,540,250,340,277,612"
+
+
+def run(*args, cwd, env=None):
+    """Run the installed ``uavplan`` script outside the repository."""
+    return subprocess.run([UAVPLAN, *args], cwd=cwd, capture_output=True, text=True, env=env,
+                          timeout=600)
+
+
+def test_solve_json_shape(tmp_path):
+    """--json prints exactly one object with the promised keys, front sorted by corrections."""
+    out = run("solve", "dataset1", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    assert {"instance", "problem", "method", "front", "runtime_s"} <= set(data)
+    assert (data["instance"], data["problem"], data["method"]) == ("dataset1", 1, "label")
+    ks = [p["corrections"] for p in data["front"]]
+    assert ks == sorted(ks) == [8, 9]
+    for p in data["front"]:
+        assert isinstance(p["length"], float) and p["status"] == "optimal"
+        assert p["path"][0] == 0 and p["path"][-1] == 612
+
+
+@pytest.mark.parametrize("objective", ["min-corrections", "min-length"])
+def test_single_objectives_give_one_point(objective, tmp_path):
+    """The lexicographic objectives print a front of exactly one entry."""
+    out = run("solve", "--objective", objective, "--json", cwd=tmp_path)
+    front = json.loads(out.stdout)["front"]
+    assert [p["corrections"] for p in front] == [8 if objective == "min-corrections" else 9]
+
+
+def test_solve_human_output_and_plot(tmp_path):
+    """The human report shows the table and the proof, and --plot writes a PNG."""
+    out = run("solve", "dataset2", "--method", "certify", "--plot", "f.png", "--quiet",
+              cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "109342.2806" in out.stdout and "certified" in out.stdout
+    assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png"]
+
+
+def test_check_exit_codes_and_json(tmp_path):
+    """check exits 0 on a feasible path, 1 on an infeasible one, and --json has its keys."""
+    ok = run("check", "--path", D1_PATH, cwd=tmp_path)
+    assert ok.returncode == 0 and "feasible" in ok.stdout
+    bad = run("check", "dataset1", "--path", "0,503,612", "--json", cwd=tmp_path)
+    assert bad.returncode == 1
+    data = json.loads(bad.stdout)
+    assert {"feasible", "length", "corrections", "violations", "legs"} <= set(data)
+    assert data["feasible"] is False and len(data["legs"]) == 2
+    assert "breaks the limit < 30" in data["violations"][0]
+
+
+def test_contest_file_with_parameters(tmp_path):
+    """A contest file solves with --params or with all six values."""
+    src = ROOT / "tests" / "fixtures" / "dataset2_contest.csv"
+    named = run("solve", str(src), "--params", "dataset2", "--json", cwd=tmp_path)
+    flags = run("solve", str(src), "--alpha1", "20", "--alpha2", "10", "--beta1", "15",
+                "--beta2", "20", "--theta", "20", "--delta", "0.001", "--json", cwd=tmp_path)
+    a, b = json.loads(named.stdout)["front"], json.loads(flags.stdout)["front"]
+    assert a == b and a[0]["corrections"] == 12
+
+
+def test_convert_writes_the_own_format(tmp_path):
+    """convert turns a contest XLSX into the own format, which loads by path."""
+    src = ROOT / "tests" / "fixtures" / "dataset2.xlsx"
+    out = run("convert", str(src), "--params", "dataset2", "-o", "d2.csv", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    again = run("solve", "d2.csv", "--json", cwd=tmp_path)
+    assert json.loads(again.stdout)["front"][0]["corrections"] == 12
+
+
+def test_infeasible_instance_exits_1_with_reason(tmp_path):
+    """Thresholds under which no path exists are reported as infeasible, with the reason."""
+    out = run("solve", "dataset1", "--alpha2", "9", "--beta1", "9", "--json", cwd=tmp_path)
+    assert out.returncode == 1
+    data = json.loads(out.stdout)
+    assert data["status"] == "infeasible" and data["front"] == [] and data["reason"]
+
+
+BAD_USAGE = [
+    (["solve", "dataset9"], "dataset9: no such file or bundled instance"),
+    (["solve", "--method", "ga"], "argument --method: invalid choice: 'ga'"),
+    (["solve", "--time-limit", "-1"], "--time-limit: must be a positive number"),
+    (["solve", "--delta", "0"], "field 'delta': must be positive"),
+    (["solve", "--delta", "1"], "A -> B is impossible under these thresholds"),
+    (["solve", "--plot", "nowhere/f.png"], "folder 'nowhere' does not exist"),
+    (["check", "--path", "0,x,612"], "--path: expected comma-separated point numbers"),
+    (["check", "--path", "0,612", "--theta", "abc"], "argument --theta: invalid float value"),
+    (["convert", "{contest}", "-o", "out.csv"], "a contest file carries no parameters"),
+    (["solve", "{bad}", "--params", "dataset1", "--plot", "f.png"],
+     "row 2: field 'x': not a number: 'abc'"),
+]
+
+
+@pytest.mark.parametrize(("args", "message"), BAD_USAGE)
+def test_bad_input_one_line_exit_2_nothing_written(args, message, tmp_path):
+    """Bad input or usage: one line on stderr, exit code 2, no output file left behind."""
+    (tmp_path / "bad.csv").write_text("0,0,0,0,-1,0\n1,abc,0,0,1,0\n2,9000,0,0,2,0\n")
+    contest = ROOT / "tests" / "fixtures" / "dataset2_contest.csv"
+    args = [a.format(bad=tmp_path / "bad.csv", contest=contest) for a in args]
+    out = run(*args, cwd=tmp_path)
+    assert out.returncode == 2
+    assert out.stdout == ""
+    assert out.stderr.count("\n") == 1 and out.stderr.startswith("uavplan: error: ")
+    assert message in out.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.csv"]
+
+
+def test_installed_wheel_works_outside_the_repository(tmp_path):
+    """A wheel built from the repository installs and finds its bundled data elsewhere."""
+    wheels, site = tmp_path / "wheels", tmp_path / "site"
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                    "--no-build-isolation", "-w", str(wheels), str(ROOT)], check=True,
+                   cwd=tmp_path, capture_output=True)
+    wheel = next(wheels.glob("uavplan-*.whl"))
+    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
+                    "--target", str(site), str(wheel)], check=True, capture_output=True)
+    env = {**os.environ, "PYTHONPATH": str(site)}
+    code = ("import uavplan, sys; print(uavplan.__file__); "
+            "print(uavplan.load('dataset2').n)")
+    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env,
+                         capture_output=True, text=True, check=True)
+    where, n = out.stdout.split()
+    assert where.startswith(str(site)) and n == "327"
+    cli = subprocess.run([sys.executable, "-m", "uavplan", "solve", "dataset2", "--json"],
+                         cwd=tmp_path, env=env, capture_output=True, text=True)
+    assert json.loads(cli.stdout)["front"][0]["corrections"] == 12

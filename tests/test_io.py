@@ -1,0 +1,130 @@
+"""Tests of the loaders, the writer, the bundled data and every bad-input message."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from uavplan.model import (
+    DATASET_PARAMETERS,
+    InstanceError,
+    bundled_names,
+    load,
+    write_instance,
+)
+
+FIXTURES = Path(__file__).parent / "fixtures"
+TINY = "0,0,0,0,-1,0\n1,5000,0,0,1,1\n2,9000,0,0,2,0\n"
+
+
+def same(a, b):
+    np.testing.assert_array_equal(a.ids, b.ids)
+    np.testing.assert_array_equal(a.coords, b.coords)
+    np.testing.assert_array_equal(a.kinds, b.kinds)
+    np.testing.assert_array_equal(a.unreliable, b.unreliable)
+    assert a.params == b.params
+
+
+def test_bundled_instances():
+    """Both data sets are bundled with their published parameters and sizes."""
+    assert bundled_names() == ["dataset1", "dataset2"]
+    for name, n, unreliable in (("dataset1", 613, 148), ("dataset2", 327, 82)):
+        inst = load(name)
+        assert (inst.name, inst.n, int(inst.unreliable.sum())) == (name, n, unreliable)
+        assert inst.params == DATASET_PARAMETERS[name]
+        assert inst.ids[inst.start] == 0 and inst.ids[inst.end] == n - 1
+
+
+@pytest.mark.parametrize("name", ["dataset1", "dataset2"])
+@pytest.mark.parametrize("layout", [".xlsx", "_contest.csv"])
+def test_contest_layouts_equal_the_bundled_data(name, layout):
+    """The official XLSX and the contest CSV read to exactly the bundled doubles."""
+    same(load(FIXTURES / f"{name}{layout}", params=name), load(name))
+
+
+def test_own_format_round_trip(tmp_path):
+    """Writing and reading the own format returns the same instance."""
+    inst = load("dataset2", theta=19.5)
+    target = tmp_path / "copy.csv"
+    write_instance(inst, target)
+    back = load(target)
+    same(inst, back)
+    assert back.name == "dataset2" and back.params.theta == 19.5
+    assert [p.name for p in tmp_path.iterdir()] == ["copy.csv"]
+
+
+def test_overrides_replace_single_parameters(tmp_path):
+    """Individual values override a file's or a named set's parameters."""
+    assert load("dataset1", theta=25).params.theta == 25
+    path = tmp_path / "tiny.csv"
+    path.write_text(TINY)
+    inst = load(path, params="dataset2", delta=0.002)
+    assert inst.params.delta == 0.002 and inst.params.alpha1 == 20
+    assert inst.unreliable.tolist() == [False, True, False]
+
+
+OWN_HEADER = (
+    "# name = \"t\"\n# alpha1 = 25\n# alpha2 = 15\n# beta1 = 20\n# beta2 = 25\n# theta = 30\n"
+    "# delta = 0.001\nid,x,y,z,kind,unreliable\n"
+)
+OWN_ROWS = "0,0,0,0,start,0\n1,5000,0,0,vertical,0\n2,9000,0,0,end,0\n"
+
+# (file text, extra load arguments, message the error must contain)
+BAD = {
+    "columns": (TINY.replace("1,5000,0,0,1,1", "1,5000,0,0,1"), {},
+                "row 2: field 'columns': expected 6 columns, found 5"),
+    "not-a-number": (TINY.replace("5000", "abc"), {}, "row 2: field 'x': not a number: 'abc'"),
+    "nan": (TINY.replace("1,5000,0,0", "1,5000,nan,0"), {}, "row 2: field 'y': must be finite"),
+    "inf": (TINY.replace("1,5000,0,0", "1,5000,0,inf"), {}, "row 2: field 'z': must be finite"),
+    "id": (TINY.replace("1,5000", "1.5,5000"), {}, "row 2: field 'id': not an integer: '1.5'"),
+    "duplicate": (TINY.replace("2,9000", "1,9000"), {},
+                  "row 3: field 'id': duplicate point number 1 (first on row 2)"),
+    "no-end": (TINY.replace("0,2,0", "0,0,0"), {},
+               "field 'kind': expected exactly one end point, found 0"),
+    "two-starts": (TINY.replace("0,2,0", "0,-1,0"), {},
+                   "row 3: field 'kind': expected exactly one start point, found 2 (rows 1, 3)"),
+    "kind": (TINY.replace("0,0,1,1", "0,0,7,1"), {}, "row 2: field 'kind': unknown kind code '7'"),
+    "flag": (TINY.replace("0,0,1,1", "0,0,1,2"), {},
+             "row 2: field 'unreliable': unknown flag code '2'"),
+    "no-params": (TINY, {"params": None}, "field 'parameters': a contest file carries no "
+                  "parameters"),
+    "delta": (OWN_HEADER.replace("delta = 0.001", "delta = 0") + OWN_ROWS, {"params": None},
+              "row 7: field 'delta': must be positive"),
+    "theta": (TINY, {"theta": -1.0}, "field 'theta': must be positive"),
+    "impossible": (TINY, {"theta": 3.0},
+                   "field 'parameters': A -> B is impossible under these thresholds"),
+    "own-kind": (OWN_HEADER + OWN_ROWS.replace("vertical", "diagonal"), {"params": None},
+                 "row 10: field 'kind': unknown kind 'diagonal'"),
+    "own-header": (OWN_HEADER.replace("unreliable", "flag") + OWN_ROWS, {"params": None},
+                   "row 8: field 'header': expected the header id,x,y,z,kind,unreliable"),
+    "own-missing": (OWN_HEADER.replace("# theta = 30\n", "") + OWN_ROWS, {"params": None},
+                    "field 'theta': missing from the header block"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_input_names_file_row_and_field(case, tmp_path):
+    """Each bad input raises InstanceError with a one-line message naming file, row, field."""
+    text, kwargs, message = BAD[case]
+    path = tmp_path / f"{case}.csv"
+    path.write_text(text)
+    kwargs = {"params": "dataset1", **kwargs}
+    with pytest.raises(InstanceError) as info:
+        load(path, **kwargs)
+    assert str(info.value).startswith(str(path) + ": ")
+    assert message in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_missing_source():
+    """An unknown name or missing file says which bundled names exist."""
+    with pytest.raises(InstanceError, match="no such file or bundled instance"):
+        load("dataset9")
+
+
+def test_damaged_workbook(tmp_path):
+    """A file named .xlsx that is not a workbook is reported, not crashed on."""
+    path = tmp_path / "bad.xlsx"
+    path.write_text("not a workbook")
+    with pytest.raises(InstanceError, match="not a readable .xlsx workbook"):
+        load(path, params="dataset1")
