@@ -35,7 +35,8 @@ def main() -> None:
     args = parser.parse_args()
     rows = []
     for name in args.instances:
-        # A fresh instance per method, so that each pays for its own candidate arcs.
+        # Loading builds the candidate arcs and the backward bound, shared by both methods;
+        # a fresh instance per run keeps every run alike.
         label_times = []
         for _ in range(args.repeat):
             t, label = timed(uavplan.load(name), "label")

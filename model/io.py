@@ -78,15 +78,15 @@ def bundled_names() -> list[str]:
     return sorted(p.name[:-4] for p in root.iterdir() if p.name.endswith(".csv"))
 
 
-def load_bundled(name: str, **overrides: float) -> Instance:
-    """Load a bundled instance by name (``dataset1``, ``dataset2``), optionally overriding
-    parameters."""
+def load_bundled(name: str, params: Parameters | str | None = None, **overrides: float) -> Instance:
+    """Load a bundled instance by name (``dataset1``, ``dataset2``); ``params`` and
+    ``overrides`` replace its parameters as in :func:`load`."""
     if name not in bundled_names():
         raise InstanceError(
             name, f"no bundled instance of that name (bundled: {', '.join(bundled_names())})"
         )
     text = (resources.files("uavplan.data") / f"{name}.csv").read_text(encoding="utf-8")
-    return _finish(_parse_own(text, name, overrides), name)
+    return _finish(_parse_own(text, name, overrides, _resolve_params(name, params)), name)
 
 
 def load(
@@ -102,8 +102,9 @@ def load(
         A bundled name (see :func:`bundled_names`) or the path of a contest CSV, contest XLSX
         or own CSV file. An existing file wins over a bundled name.
     params
-        Parameters for a contest file: a :class:`Parameters` object or a data set name
-        (``"dataset1"``). Own files carry theirs.
+        Parameters: a :class:`Parameters` object or a data set name (``"dataset1"``).
+        Required for a contest file (unless all six limits and rates are in ``overrides``);
+        for an own file or a bundled name it replaces the parameters the file carries.
     **overrides
         Individual parameter values (``theta=25``) replacing those of the file or ``params``.
 
@@ -117,7 +118,7 @@ def load(
     label = str(source)
     if not path.is_file():
         if path.suffix == "" and str(source) in bundled_names():
-            return load_bundled(str(source), **overrides)
+            return load_bundled(str(source), params, **overrides)
         raise InstanceError(
             label, f"no such file or bundled instance (bundled: {', '.join(bundled_names())})"
         )
@@ -128,10 +129,7 @@ def load(
         else:
             text = path.read_text(encoding="utf-8-sig")
             if _is_own(text):
-                if params is not None:
-                    raise InstanceError(label, "parameters come from the file's header block; "
-                                        "use individual overrides instead", field="parameters")
-                instance = _parse_own(text, label, overrides)
+                instance = _parse_own(text, label, overrides, base)
             else:
                 instance = _parse_contest_rows(_csv_rows(text), label, base, overrides)
     except UnicodeDecodeError as exc:
@@ -280,7 +278,9 @@ def _parse_xlsx(
     return _parse_contest_rows(rows, label, params, overrides)
 
 
-def _parse_own(text: str, label: str, overrides: Mapping[str, float]) -> Instance:
+def _parse_own(
+    text: str, label: str, overrides: Mapping[str, float], base: Parameters | None = None
+) -> Instance:
     values: dict[str, object] = {}
     where: dict[str, int] = {}
     lines = text.splitlines()
@@ -307,7 +307,7 @@ def _parse_own(text: str, label: str, overrides: Mapping[str, float]) -> Instanc
         raise InstanceError(label, f"expected the header {','.join(OWN_HEADER)}", header_row,
                             "header")
     missing = [k for k in REQUIRED_PARAMETERS if k not in values and k not in overrides]
-    if missing:
+    if missing and base is None:
         raise InstanceError(label, f"missing from the header block: {', '.join(missing)}",
                             header_row, missing[0])
     params_in = {k: v for k, v in values.items() if k != "name"}
@@ -317,7 +317,8 @@ def _parse_own(text: str, label: str, overrides: Mapping[str, float]) -> Instanc
                 Parameters(**{**_DUMMY, key: value})
             except ValueError as exc:
                 raise InstanceError(label, str(exc).split(": ", 1)[-1], where[key], key) from None
-    params = _parameters(label, None, {**params_in, **overrides})
+    params = (_parameters(label, None, {**params_in, **overrides}) if base is None
+              else _parameters(label, base, overrides))
     records = []
     body_rows = [(r + header_row, cells) for r, cells in
                  enumerate(csv.reader(io.StringIO("\n".join(lines[header_row:]))), start=1)]

@@ -1,5 +1,6 @@
 """Tests of the loaders, the writer, the bundled data and every bad-input message."""
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -128,3 +129,9 @@ def test_damaged_workbook(tmp_path):
     path.write_text("not a workbook")
     with pytest.raises(InstanceError, match="not a readable .xlsx workbook"):
         load(path, params="dataset1")
+
+
+def test_a_named_set_replaces_a_files_parameters(tmp_path):
+    """--params on an own file or bundled name swaps in that set; overrides still apply."""
+    inst = load("dataset2", params="dataset1", theta=28)
+    assert inst.n == 327 and inst.params == replace(DATASET_PARAMETERS["dataset1"], theta=28)
