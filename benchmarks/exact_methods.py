@@ -49,14 +49,26 @@ def main() -> None:
         )
         t_label = statistics.median(label_times)
         front = ", ".join(f"{k}: {L:.3f}" for k, L in fa)
-        rows.append({"instance": name, "front (corrections: m)": front, "agree": agree,
-                     "label_s": t_label, "milp_s": t_milp, "milp/label": t_milp / t_label,
-                     "milp_solves": len(milp.stats["solves"])})
+        rows.append(
+            {
+                "instance": name,
+                "front (corrections: m)": front,
+                "agree": agree,
+                "label_s": t_label,
+                "milp_s": t_milp,
+                "milp/label": t_milp / t_label,
+                "milp_solves": len(milp.stats["solves"]),
+            }
+        )
     table = pd.DataFrame(rows)
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.platform()}, "
-          f"Python {platform.python_version()}")
-    print("versions: " + ", ".join(f"{p} {version(p)}" for p in
-                                   ("uavplan", "highspy", "numpy", "scipy", "pandas")))
+    print(
+        f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.platform()}, "
+        f"Python {platform.python_version()}"
+    )
+    print(
+        "versions: "
+        + ", ".join(f"{p} {version(p)}" for p in ("uavplan", "highspy", "numpy", "scipy", "pandas"))
+    )
     print(table.to_string(index=False, float_format=lambda x: f"{x:.3f}"))
     if args.csv:
         table.to_csv(args.csv, index=False)

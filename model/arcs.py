@@ -89,10 +89,10 @@ class CandidateArcs:
         indptr = np.zeros(n + 1, dtype=np.int64)
         np.add.at(indptr, tails + 1, 1)
         np.cumsum(indptr, out=indptr)
-        arrays = [indptr, heads.astype(np.int64), lengths, tails.astype(np.int64)]
-        for a in arrays:
+        heads, tails = heads.astype(np.int64), tails.astype(np.int64)
+        for a in (indptr, heads, lengths, tails):
             a.setflags(write=False)
-        return cls(*arrays, start=instance.start, end=end)
+        return cls(indptr, heads, lengths, tails, start=instance.start, end=end)
 
     @property
     def count(self) -> int:

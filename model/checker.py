@@ -99,9 +99,7 @@ class CheckReport:
         if self.legs:
             lines.append(self.table().to_string(index=False, float_format=lambda x: f"{x:.4f}"))
         verdict = "feasible" if self.feasible else f"INFEASIBLE: {self.first_violation}"
-        lines.append(
-            f"length {self.length:.4f} m, {self.corrections} corrections, {verdict}"
-        )
+        lines.append(f"length {self.length:.4f} m, {self.corrections} corrections, {verdict}")
         if len(self.violations) > 1:
             lines.extend(f"  - {v}" for v in self.violations)
         return "\n".join(lines)
@@ -180,12 +178,14 @@ def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
                         f"breaks the limit {rel} {lim:g}"
                     )
         violations.extend(broken)
-        legs.append(Leg(pa, pb, kind.label, d, v, h, v_lim, h_lim, v_lim - v, h_lim - h,
-                        "; ".join(broken)))
+        legs.append(
+            Leg(pa, pb, kind.label, d, v, h, v_lim, h_lim, v_lim - v, h_lim - h, "; ".join(broken))
+        )
         if kind is Kind.VERTICAL:
             v = 0.0
         elif kind is Kind.HORIZONTAL:
             h = 0.0
     corrections = sum(k in (Kind.VERTICAL, Kind.HORIZONTAL) for k in kinds)
-    return CheckReport(tuple(ids), not violations, total, corrections, tuple(legs),
-                       tuple(violations))
+    return CheckReport(
+        tuple(ids), not violations, total, corrections, tuple(legs), tuple(violations)
+    )

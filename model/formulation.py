@@ -160,10 +160,16 @@ def build_milp(instance: Instance) -> MilpData:
 
     arc_ids = np.arange(m)
     # flow at A and B
-    add(np.zeros(np.count_nonzero(tail == start)), arc_ids[tail == start], np.ones(
-        np.count_nonzero(tail == start)))
-    add(np.ones(np.count_nonzero(head == end)), arc_ids[head == end], np.ones(
-        np.count_nonzero(head == end)))
+    add(
+        np.zeros(np.count_nonzero(tail == start)),
+        arc_ids[tail == start],
+        np.ones(np.count_nonzero(tail == start)),
+    )
+    add(
+        np.ones(np.count_nonzero(head == end)),
+        arc_ids[head == end],
+        np.ones(np.count_nonzero(head == end)),
+    )
     lower += [np.ones(2)]
     upper += [np.ones(2)]
     n_rows = 2
@@ -183,8 +189,10 @@ def build_milp(instance: Instance) -> MilpData:
     n_rows += 2 * corr.size
     # error propagation, one row per arc and component
     gd = prm.delta * d
-    for col_of, carried, big in ((p_col, Kind.HORIZONTAL, prm.beta1),
-                                 (q_col, Kind.VERTICAL, prm.alpha2)):
+    for col_of, carried, big in (
+        (p_col, Kind.HORIZONTAL, prm.beta1),
+        (q_col, Kind.VERTICAL, prm.alpha2),
+    ):
         r = n_rows + arc_ids
         carry = kinds[tail] == carried
         add(r, col_of[head], np.ones(m))
@@ -210,8 +218,17 @@ def build_milp(instance: Instance) -> MilpData:
     corrections = np.zeros(n_cols)
     corrections[not_end] = 1.0
     return MilpData(
-        length=length, corrections=corrections, matrix=matrix,
-        row_lower=np.concatenate(lower), row_upper=np.concatenate(upper),
-        col_lower=col_lower, col_upper=col_upper, integrality=integrality,
-        arc_tail=tail.copy(), arc_head=head.copy(), p_col=p_col, q_col=q_col, eps_row=eps_row,
+        length=length,
+        corrections=corrections,
+        matrix=matrix,
+        row_lower=np.concatenate(lower),
+        row_upper=np.concatenate(upper),
+        col_lower=col_lower,
+        col_upper=col_upper,
+        integrality=integrality,
+        arc_tail=tail.copy(),
+        arc_head=head.copy(),
+        p_col=p_col,
+        q_col=q_col,
+        eps_row=eps_row,
     )

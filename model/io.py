@@ -176,8 +176,9 @@ def _resolve_params(label: str, params: Parameters | str | None) -> Parameters |
         return params
     if params not in DATASET_PARAMETERS:
         known = ", ".join(DATASET_PARAMETERS)
-        raise InstanceError(label, f"unknown parameter set {params!r} (known: {known})",
-                            field="params")
+        raise InstanceError(
+            label, f"unknown parameter set {params!r} (known: {known})", field="params"
+        )
     return DATASET_PARAMETERS[params]
 
 
@@ -220,8 +221,14 @@ def _flag(label: str, row: int, cell: object) -> bool:
 
 
 _CONTEST_KINDS = {
-    "-1": Kind.START, "2": Kind.END, "1": Kind.VERTICAL, "0": Kind.HORIZONTAL,
-    "A点": Kind.START, "B点": Kind.END, "A": Kind.START, "B": Kind.END,
+    "-1": Kind.START,
+    "2": Kind.END,
+    "1": Kind.VERTICAL,
+    "0": Kind.HORIZONTAL,
+    "A点": Kind.START,
+    "B点": Kind.END,
+    "A": Kind.START,
+    "B": Kind.END,
 }
 
 
@@ -231,8 +238,10 @@ def _contest_kind(label: str, row: int, cell: object) -> Kind:
         text = text[:-2]
     if text not in _CONTEST_KINDS:
         raise InstanceError(
-            label, f"unknown kind code {str(cell).strip()!r} (expected -1, 0, 1, 2, A点 or B点)",
-            row, "kind",
+            label,
+            f"unknown kind code {str(cell).strip()!r} (expected -1, 0, 1, 2, A点 or B点)",
+            row,
+            "kind",
         )
     return _CONTEST_KINDS[text]
 
@@ -243,12 +252,19 @@ def _contest_record(label: str, row: int, cells: list[object]) -> _Record:
     if len(cells) != 6:
         raise InstanceError(label, f"expected 6 columns, found {len(cells)}", row, "columns")
     xyz = tuple(_number(label, row, f, c) for f, c in zip("xyz", cells[1:4]))
-    return _Record(row, _integer(label, row, "id", cells[0]), xyz,  # type: ignore[arg-type]
-                   _contest_kind(label, row, cells[4]), _flag(label, row, cells[5]))
+    return _Record(
+        row,
+        _integer(label, row, "id", cells[0]),
+        xyz,  # type: ignore[arg-type]
+        _contest_kind(label, row, cells[4]),
+        _flag(label, row, cells[5]),
+    )
 
 
 def _parse_contest_rows(
-    rows: Iterable[tuple[int, list]], label: str, params: Parameters | None,
+    rows: Iterable[tuple[int, list]],
+    label: str,
+    params: Parameters | None,
     overrides: Mapping[str, float],
 ) -> Instance:
     records = [_contest_record(label, row, list(cells)) for row, cells in rows]
@@ -295,8 +311,9 @@ def _parse_own(
         try:
             parsed = tomllib.loads(body)
         except tomllib.TOMLDecodeError as exc:
-            raise InstanceError(label, f"bad header line {body!r} ({exc})", line_no,
-                                "parameters") from None
+            raise InstanceError(
+                label, f"bad header line {body!r} ({exc})", line_no, "parameters"
+            ) from None
         for key, value in parsed.items():
             if key != "name" and key not in PARAMETER_NAMES:
                 raise InstanceError(label, f"unknown header key {key!r}", line_no, key)
@@ -304,24 +321,31 @@ def _parse_own(
     header_row = line_no
     header = [c.strip().lower() for c in lines[header_row - 1].split(",")] if lines else []
     if header != OWN_HEADER:
-        raise InstanceError(label, f"expected the header {','.join(OWN_HEADER)}", header_row,
-                            "header")
+        raise InstanceError(
+            label, f"expected the header {','.join(OWN_HEADER)}", header_row, "header"
+        )
     missing = [k for k in REQUIRED_PARAMETERS if k not in values and k not in overrides]
     if missing and base is None:
-        raise InstanceError(label, f"missing from the header block: {', '.join(missing)}",
-                            header_row, missing[0])
+        raise InstanceError(
+            label, f"missing from the header block: {', '.join(missing)}", header_row, missing[0]
+        )
     params_in = {k: v for k, v in values.items() if k != "name"}
     for key, value in params_in.items():
         if key not in overrides:
             try:
-                Parameters(**{**_DUMMY, key: value})
+                Parameters(**{**_DUMMY, key: value})  # type: ignore[arg-type]
             except ValueError as exc:
                 raise InstanceError(label, str(exc).split(": ", 1)[-1], where[key], key) from None
-    params = (_parameters(label, None, {**params_in, **overrides}) if base is None
-              else _parameters(label, base, overrides))
+    params = (
+        _parameters(label, None, {**params_in, **overrides})
+        if base is None
+        else _parameters(label, base, overrides)
+    )
     records = []
-    body_rows = [(r + header_row, cells) for r, cells in
-                 enumerate(csv.reader(io.StringIO("\n".join(lines[header_row:]))), start=1)]
+    body_rows = [
+        (r + header_row, cells)
+        for r, cells in enumerate(csv.reader(io.StringIO("\n".join(lines[header_row:]))), start=1)
+    ]
     for row, cells in body_rows:
         if not any(c.strip() for c in cells):
             continue
@@ -332,8 +356,15 @@ def _parse_own(
             kind = Kind.from_label(cells[4])
         except ValueError as exc:
             raise InstanceError(label, str(exc), row, "kind") from None
-        records.append(_Record(row, _integer(label, row, "id", cells[0]), xyz,  # type: ignore[arg-type]
-                               kind, _flag(label, row, cells[5])))
+        records.append(
+            _Record(
+                row,
+                _integer(label, row, "id", cells[0]),
+                xyz,  # type: ignore[arg-type]
+                kind,
+                _flag(label, row, cells[5]),
+            )
+        )
     name = values.get("name", Path(label).stem)
     return _assemble(records, label, params, str(name))
 
@@ -341,9 +372,7 @@ def _parse_own(
 _DUMMY = dict.fromkeys(REQUIRED_PARAMETERS, 1.0)
 
 
-def _parameters(
-    label: str, base: Parameters | None, overrides: Mapping[str, object]
-) -> Parameters:
+def _parameters(label: str, base: Parameters | None, overrides: Mapping[str, object]) -> Parameters:
     unknown = [k for k in overrides if k not in PARAMETER_NAMES]
     if unknown:
         raise InstanceError(label, f"unknown parameter {unknown[0]!r}", field=unknown[0])
@@ -351,17 +380,18 @@ def _parameters(
         missing = [k for k in REQUIRED_PARAMETERS if k not in overrides]
         if missing:
             raise InstanceError(
-                label, "a contest file carries no parameters: give a parameter set or all of "
-                + ", ".join(REQUIRED_PARAMETERS) + f" (missing {', '.join(missing)})",
+                label,
+                "a contest file carries no parameters: give a parameter set or all of "
+                + ", ".join(REQUIRED_PARAMETERS)
+                + f" (missing {', '.join(missing)})",
                 field="parameters",
             )
         try:
             return Parameters(**overrides)  # type: ignore[arg-type]
         except ValueError as exc:
-            raise InstanceError(label, str(exc).split(": ", 1)[-1],
-                                field=_field_of(exc)) from None
+            raise InstanceError(label, str(exc).split(": ", 1)[-1], field=_field_of(exc)) from None
     try:
-        return replace(base, **overrides)
+        return replace(base, **overrides)  # type: ignore[arg-type]
     except ValueError as exc:
         raise InstanceError(label, str(exc).split(": ", 1)[-1], field=_field_of(exc)) from None
 
@@ -378,8 +408,10 @@ def _assemble(records: list[_Record], label: str, params: Parameters, name: str)
     for rec in records:
         if rec.point in seen:
             raise InstanceError(
-                label, f"duplicate point number {rec.point} (first on row {seen[rec.point]})",
-                rec.row, "id",
+                label,
+                f"duplicate point number {rec.point} (first on row {seen[rec.point]})",
+                rec.row,
+                "id",
             )
         seen[rec.point] = rec.row
     for kind in (Kind.START, Kind.END):
@@ -387,8 +419,10 @@ def _assemble(records: list[_Record], label: str, params: Parameters, name: str)
         if len(rows) != 1:
             where = f" (rows {', '.join(map(str, rows))})" if rows else ""
             raise InstanceError(
-                label, f"expected exactly one {kind.label} point, found {len(rows)}{where}",
-                rows[1] if len(rows) > 1 else None, "kind",
+                label,
+                f"expected exactly one {kind.label} point, found {len(rows)}{where}",
+                rows[1] if len(rows) > 1 else None,
+                "kind",
             )
     return Instance(
         ids=np.array([r.point for r in records], dtype=np.int64),

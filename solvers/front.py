@@ -74,8 +74,15 @@ def solve(
     began = time.perf_counter()
     issue = reachability_issue(instance)
     if issue is not None:
-        return Result(instance.name, method, objective, [], Status.INFEASIBLE,
-                      time.perf_counter() - began, reason=issue)
+        return Result(
+            instance.name,
+            method,
+            objective,
+            [],
+            Status.INFEASIBLE,
+            time.perf_counter() - began,
+            reason=issue,
+        )
     say = progress or (lambda _msg: None)
     if method == "label":
         return _label(instance, objective, time_limit, began)
@@ -91,27 +98,53 @@ def solve(
 
 def _label(instance: Instance, objective: str, time_limit: float | None, began: float) -> Result:
     raw = label_front(instance, first_only=objective == "min-corrections", time_limit=time_limit)
-    points = [certified_point(instance, instance.ids_of(rows), Status.OPTIMAL, length, "label")
-              for _, length, rows in raw.points]
+    points = [
+        certified_point(instance, instance.ids_of(rows), Status.OPTIMAL, length, "label")
+        for _, length, rows in raw.points
+    ]
     if objective == "min-length" and raw.complete:
         points = points[-1:]
-    stats = {"labels": raw.stats.labels, "dominated": raw.stats.dominated,
-             "bound_pruned": raw.stats.bound_pruned, "layers": raw.stats.layers,
-             "dssr_rounds": raw.stats.rounds, "critical_points": raw.stats.critical,
-             "candidate_arcs": instance.arcs.count}
+    stats = {
+        "labels": raw.stats.labels,
+        "dominated": raw.stats.dominated,
+        "bound_pruned": raw.stats.bound_pruned,
+        "layers": raw.stats.layers,
+        "dssr_rounds": raw.stats.rounds,
+        "critical_points": raw.stats.critical,
+        "candidate_arcs": instance.arcs.count,
+    }
     runtime = time.perf_counter() - began
     if not raw.complete:
-        return Result(instance.name, "label", objective, points, Status.TIME_LIMIT, runtime,
-                      reason="time limit reached; the points listed are exact", stats=stats)
+        return Result(
+            instance.name,
+            "label",
+            objective,
+            points,
+            Status.TIME_LIMIT,
+            runtime,
+            reason="time limit reached; the points listed are exact",
+            stats=stats,
+        )
     if not points:
-        return Result(instance.name, "label", objective, [], Status.INFEASIBLE, runtime,
-                      reason="no path satisfies the error limits (label-setting exhausted every "
-                      f"feasible partial path, {raw.stats.layers} layers)", stats=stats)
+        return Result(
+            instance.name,
+            "label",
+            objective,
+            [],
+            Status.INFEASIBLE,
+            runtime,
+            reason="no path satisfies the error limits (label-setting exhausted every "
+            f"feasible partial path, {raw.stats.layers} layers)",
+            stats=stats,
+        )
     return Result(instance.name, "label", objective, points, Status.OPTIMAL, runtime, stats=stats)
 
 
 def _milp(
-    instance: Instance, objective: str, time_limit: float | None, began: float,
+    instance: Instance,
+    objective: str,
+    time_limit: float | None,
+    began: float,
     say: Callable[[str], None],
 ) -> Result:
     deadline = math.inf if time_limit is None else began + time_limit
@@ -125,11 +158,21 @@ def _milp(
     def run(what: str, **kw: Any) -> MilpSolve:
         left = deadline - time.perf_counter()
         s = model.solve(what, time_limit=None if math.isinf(left) else left, **kw)
-        solves.append({"objective": what, **kw,
-                       "status": s.status, "value": s.objective, "bound": s.bound,
-                       "nodes": s.nodes, "runtime_s": s.runtime})
-        say(f"  HiGHS min {what} {kw.get('max_corrections', '')}: {s.status}, "
-            f"{s.objective:.4f} in {s.runtime:.1f} s")
+        solves.append(
+            {
+                "objective": what,
+                **kw,
+                "status": s.status,
+                "value": s.objective,
+                "bound": s.bound,
+                "nodes": s.nodes,
+                "runtime_s": s.runtime,
+            }
+        )
+        say(
+            f"  HiGHS min {what} {kw.get('max_corrections', '')}: {s.status}, "
+            f"{s.objective:.4f} in {s.runtime:.1f} s"
+        )
         return s
 
     def point(s: MilpSolve) -> FrontPoint:
@@ -139,26 +182,36 @@ def _milp(
         return certified_point(instance, instance.ids_of(rows_of(s)), status, bound, "milp")
 
     def done(points: list[FrontPoint], status: Status, reason: str | None = None) -> Result:
-        return Result(instance.name, "milp", objective, points, status,
-                      time.perf_counter() - began, reason=reason,
-                      stats={"solves": solves, "rows": model.data.shape[0],
-                             "columns": model.data.shape[1]})
+        return Result(
+            instance.name,
+            "milp",
+            objective,
+            points,
+            status,
+            time.perf_counter() - began,
+            reason=reason,
+            stats={"solves": solves, "rows": model.data.shape[0], "columns": model.data.shape[1]},
+        )
 
     first = run("corrections")
     if first.status == "infeasible":
         return done([], Status.INFEASIBLE, "HiGHS proved that no path satisfies the error limits")
     if first.status != "optimal":
         pts = [point(first)] if first.x is not None else []
-        return done(pts, Status.TIME_LIMIT, "time limit reached before the fewest corrections "
-                    "were proved")
+        return done(
+            pts, Status.TIME_LIMIT, "time limit reached before the fewest corrections were proved"
+        )
     k_min = round(first.objective)
     if objective == "min-corrections":
         s = run("length", max_corrections=k_min)
         return done([point(s)], _overall([s]))
     shortest = run("length")
     if shortest.status != "optimal":
-        return done([point(shortest)] if shortest.x is not None else [], Status.TIME_LIMIT,
-                    "time limit reached before the shortest length was proved")
+        return done(
+            [point(shortest)] if shortest.x is not None else [],
+            Status.TIME_LIMIT,
+            "time limit reached before the shortest length was proved",
+        )
     if objective == "min-length":
         lex = run("corrections", max_length=shortest.objective * (1 + 1e-9) + 1e-6)
         s = run("length", max_corrections=round(lex.objective))
@@ -172,8 +225,10 @@ def _milp(
         if s.x is None:
             break
         p = point(s)
-        if not points or p.length < points[-1].length and not same_length(
-            p.length, points[-1].length
+        if (
+            not points
+            or p.length < points[-1].length
+            and not same_length(p.length, points[-1].length)
         ):
             points.append(p)
         if s.status != "optimal" or same_length(p.length, shortest.objective):
@@ -189,24 +244,45 @@ def _overall(solves: list[MilpSolve]) -> Status:
 def _certify(
     instance: Instance, objective: str, label: Result, milp: Result, began: float
 ) -> Result:
-    stats = {"label_runtime_s": label.runtime, "milp_runtime_s": milp.runtime,
-             "label": label.stats, "milp": milp.stats}
+    stats = {
+        "label_runtime_s": label.runtime,
+        "milp_runtime_s": milp.runtime,
+        "label": label.stats,
+        "milp": milp.stats,
+    }
     runtime = time.perf_counter() - began
     if Status.TIME_LIMIT in (label.status, milp.status):
-        return Result(instance.name, "certify", objective, label.front or milp.front,
-                      Status.TIME_LIMIT, runtime,
-                      reason="time limit reached before both methods finished", stats=stats)
+        return Result(
+            instance.name,
+            "certify",
+            objective,
+            label.front or milp.front,
+            Status.TIME_LIMIT,
+            runtime,
+            reason="time limit reached before both methods finished",
+            stats=stats,
+        )
     if label.status is Status.INFEASIBLE or milp.status is Status.INFEASIBLE:
         if label.status is not milp.status:
             raise CertificationError(
-                f"label-setting says {label.status.value}, the MILP says {milp.status.value}")
-        return Result(instance.name, "certify", objective, [], Status.INFEASIBLE, runtime,
-                      reason=f"{label.reason}; {milp.reason}", stats=stats)
+                f"label-setting says {label.status.value}, the MILP says {milp.status.value}"
+            )
+        return Result(
+            instance.name,
+            "certify",
+            objective,
+            [],
+            Status.INFEASIBLE,
+            runtime,
+            reason=f"{label.reason}; {milp.reason}",
+            stats=stats,
+        )
     a = [(p.corrections, p.length) for p in label.front]
     b = [(p.corrections, p.length) for p in milp.front]
     if len(a) != len(b) or any(
         ka != kb or not same_length(la, lb) for (ka, la), (kb, lb) in zip(a, b)
     ):
         raise CertificationError(f"label-setting front {a} differs from the MILP front {b}")
-    return Result(instance.name, "certify", objective, label.front, Status.OPTIMAL, runtime,
-                  stats=stats)
+    return Result(
+        instance.name, "certify", objective, label.front, Status.OPTIMAL, runtime, stats=stats
+    )

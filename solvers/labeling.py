@@ -177,7 +177,9 @@ def _relaxed_front(
         if max_corrections is not None and k >= max_corrections:
             return front, True
         new_frontier: list[int] = []
-        for lab in frontier:
+        for count, lab in enumerate(frontier):
+            if count % 256 == 255 and time.perf_counter() > deadline:
+                return front, False
             if lab in alive_at:
                 store, slot = alive_at.pop(lab)
                 if store.alive[slot] < 0:

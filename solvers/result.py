@@ -80,8 +80,14 @@ def certified_point(
             f"{method} returned path {list(path)} that the checker rejects: "
             f"{report.first_violation}"
         )
-    return FrontPoint(report.corrections, report.length, tuple(report.path), status,
-                      min(bound, report.length), report)
+    return FrontPoint(
+        report.corrections,
+        report.length,
+        tuple(report.path),
+        status,
+        min(bound, report.length),
+        report,
+    )
 
 
 @dataclass
@@ -129,13 +135,18 @@ class Result:
         """The front as a table, for humans."""
         head = f"{self.instance}: Problem 1, method {self.method}, objective {self.objective}"
         if not self.front:
-            what = ("infeasible" if self.status is Status.INFEASIBLE
-                    else f"no path found ({self.status.value})")
+            what = (
+                "infeasible"
+                if self.status is Status.INFEASIBLE
+                else f"no path found ({self.status.value})"
+            )
             return f"{head}\n{what}: {self.reason}"
         rows = [f"{'corrections':>11}  {'length (m)':>14}  {'bound (m)':>14}  {'status':<10}  path"]
         for p in self.front:
             bound = f"{p.bound:14.4f}" if math.isfinite(p.bound) else f"{'-':>14}"
-            rows.append(f"{p.corrections:>11}  {p.length:14.4f}  {bound}  {p.status.value:<10}  "
-                        + "-".join(map(str, p.path)))
+            rows.append(
+                f"{p.corrections:>11}  {p.length:14.4f}  {bound}  {p.status.value:<10}  "
+                + "-".join(map(str, p.path))
+            )
         tail = f"status {self.status.value}, runtime {self.runtime:.2f} s"
         return "\n".join([head, *rows, tail])

@@ -2,10 +2,11 @@
 
 import numpy as np
 import pytest
-from conftest import random_instance
 from scipy.sparse.csgraph import dijkstra
 
 from uavplan.model import Kind, leg_lengths
+
+from conftest import random_instance
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3])
@@ -16,15 +17,17 @@ def test_arcs_equal_a_brute_force_scan(seed):
     i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
     i, j = i.ravel(), j.ravel()
     d = leg_lengths(inst.coords[i], inst.coords[j])
-    cap = np.array([inst.params.max_leg(Kind(int(k))) if k != Kind.START else -1.0
-                    for k in inst.kinds])
+    cap = np.array(
+        [inst.params.max_leg(Kind(int(k))) if k != Kind.START else -1.0 for k in inst.kinds]
+    )
     keep = (i != j) & (i != inst.end) & (d <= cap[j])
     expected = set(zip(i[keep].tolist(), j[keep].tolist()))
     arcs = inst.arcs
     found = set(zip(arcs.tails.tolist(), arcs.heads.tolist()))
     assert found == expected
-    np.testing.assert_array_equal(arcs.lengths, leg_lengths(inst.coords[arcs.tails],
-                                                            inst.coords[arcs.heads]))
+    np.testing.assert_array_equal(
+        arcs.lengths, leg_lengths(inst.coords[arcs.tails], inst.coords[arcs.heads])
+    )
     assert np.all(np.diff(arcs.tails) >= 0)
 
 

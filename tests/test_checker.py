@@ -6,12 +6,13 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from conftest import E, H, S, V, make_instance, random_instance
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from uavplan.model import Kind, Parameters, check
 from uavplan.solvers import enumerate_paths
+
+from conftest import E, H, S, V, make_instance, random_instance
 
 # A -(4)-> H -(7)-> V -(3)-> B with delta = 1: every error is an exact integer.
 LINE = [(S, 0, 0, 0), (H, 4, 0, 0), (V, 4, 7, 0), (E, 4, 10, 0)]
@@ -37,8 +38,11 @@ def test_limits_are_inclusive_at_corrections_and_errors_reset():
         ("alpha2", 6.5, "horizontal error 7.000000 on arrival at vertical point 2"),
         ("beta1", 3.5, "vertical error 4.000000 on arrival at horizontal point 1"),
         ("beta2", 3.5, "horizontal error 4.000000 on arrival at horizontal point 1"),
-        ("theta", 10.0, "horizontal error 10.000000 on arrival at end point 3 breaks the "
-                        "limit < 10"),
+        (
+            "theta",
+            10.0,
+            "horizontal error 10.000000 on arrival at end point 3 breaks the limit < 10",
+        ),
     ],
 )
 def test_each_limit_is_enforced(field, value, message):
@@ -106,9 +110,16 @@ def test_feasibility_is_monotone_in_the_limits(path, factor):
     ids = SMALL.ids_of(path)
     tight = check(SMALL, ids)
     p = SMALL.params
-    loose = SMALL.with_params(replace(p, alpha1=p.alpha1 * factor, alpha2=p.alpha2 * factor,
-                                      beta1=p.beta1 * factor, beta2=p.beta2 * factor,
-                                      theta=p.theta * factor))
+    loose = SMALL.with_params(
+        replace(
+            p,
+            alpha1=p.alpha1 * factor,
+            alpha2=p.alpha2 * factor,
+            beta1=p.beta1 * factor,
+            beta2=p.beta2 * factor,
+            theta=p.theta * factor,
+        )
+    )
     relaxed = check(loose, ids)
     assert relaxed.length == tight.length
     if tight.feasible:

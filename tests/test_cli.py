@@ -15,8 +15,9 @@ D1_PATH = "0,503,294,91,607,540,250,340,277,612"
 
 def run(*args, cwd, env=None):
     """Run the installed ``uavplan`` script outside the repository."""
-    return subprocess.run([UAVPLAN, *args], cwd=cwd, capture_output=True, text=True, env=env,
-                          timeout=600)
+    return subprocess.run(
+        [UAVPLAN, *args], cwd=cwd, capture_output=True, text=True, env=env, timeout=600
+    )
 
 
 def test_solve_json_shape(tmp_path):
@@ -43,8 +44,9 @@ def test_single_objectives_give_one_point(objective, tmp_path):
 
 def test_solve_human_output_and_plot(tmp_path):
     """The human report shows the table and the proof, and --plot writes a PNG."""
-    out = run("solve", "dataset2", "--method", "certify", "--plot", "f.png", "--quiet",
-              cwd=tmp_path)
+    out = run(
+        "solve", "dataset2", "--method", "certify", "--plot", "f.png", "--quiet", cwd=tmp_path
+    )
     assert out.returncode == 0, out.stderr
     assert "109342.2806" in out.stdout and "certified" in out.stdout
     assert (tmp_path / "f.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -67,8 +69,24 @@ def test_contest_file_with_parameters(tmp_path):
     """A contest file solves with --params or with all six values."""
     src = ROOT / "tests" / "fixtures" / "dataset2_contest.csv"
     named = run("solve", str(src), "--params", "dataset2", "--json", cwd=tmp_path)
-    flags = run("solve", str(src), "--alpha1", "20", "--alpha2", "10", "--beta1", "15",
-                "--beta2", "20", "--theta", "20", "--delta", "0.001", "--json", cwd=tmp_path)
+    flags = run(
+        "solve",
+        str(src),
+        "--alpha1",
+        "20",
+        "--alpha2",
+        "10",
+        "--beta1",
+        "15",
+        "--beta2",
+        "20",
+        "--theta",
+        "20",
+        "--delta",
+        "0.001",
+        "--json",
+        cwd=tmp_path,
+    )
     a, b = json.loads(named.stdout)["front"], json.loads(flags.stdout)["front"]
     assert a == b and a[0]["corrections"] == 12
 
@@ -100,8 +118,10 @@ BAD_USAGE = [
     (["check", "--path", "0,x,612"], "--path: expected comma-separated point numbers"),
     (["check", "--path", "0,612", "--theta", "abc"], "argument --theta: invalid float value"),
     (["convert", "{contest}", "-o", "out.csv"], "a contest file carries no parameters"),
-    (["solve", "{bad}", "--params", "dataset1", "--plot", "f.png"],
-     "row 2: field 'x': not a number: 'abc'"),
+    (
+        ["solve", "{bad}", "--params", "dataset1", "--plot", "f.png"],
+        "row 2: field 'x': not a number: 'abc'",
+    ),
 ]
 
 
@@ -122,19 +142,56 @@ def test_bad_input_one_line_exit_2_nothing_written(args, message, tmp_path):
 def test_installed_wheel_works_outside_the_repository(tmp_path):
     """A wheel built from the repository installs and finds its bundled data elsewhere."""
     wheels, site = tmp_path / "wheels", tmp_path / "site"
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
-                    "--no-build-isolation", "-w", str(wheels), str(ROOT)], check=True,
-                   cwd=tmp_path, capture_output=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--quiet",
+            "--no-deps",
+            "--no-build-isolation",
+            "-w",
+            str(wheels),
+            str(ROOT),
+        ],
+        check=True,
+        cwd=tmp_path,
+        capture_output=True,
+    )
     wheel = next(wheels.glob("uavplan-*.whl"))
-    subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps",
-                    "--target", str(site), str(wheel)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--no-deps",
+            "--target",
+            str(site),
+            str(wheel),
+        ],
+        check=True,
+        capture_output=True,
+    )
     env = {**os.environ, "PYTHONPATH": str(site)}
-    code = ("import uavplan, sys; print(uavplan.__file__); "
-            "print(uavplan.load('dataset2').n)")
-    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env,
-                         capture_output=True, text=True, check=True)
+    code = "import uavplan, sys; print(uavplan.__file__); print(uavplan.load('dataset2').n)"
+    out = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     where, n = out.stdout.split()
     assert where.startswith(str(site)) and n == "327"
-    cli = subprocess.run([sys.executable, "-m", "uavplan", "solve", "dataset2", "--json"],
-                         cwd=tmp_path, env=env, capture_output=True, text=True)
+    cli = subprocess.run(
+        [sys.executable, "-m", "uavplan", "solve", "dataset2", "--json"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+    )
     assert json.loads(cli.stdout)["front"][0]["corrections"] == 12

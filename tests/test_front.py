@@ -2,11 +2,12 @@
 time limits and the checker gate."""
 
 import pytest
-from conftest import random_instance
 from numpy.testing import assert_allclose
 
 from uavplan.model import check, load
 from uavplan.solvers import CheckerRejected, Status, certified_point, solve
+
+from conftest import random_instance
 
 # Both label-setting and the MILP on HiGHS give these (asserted below for each method).
 KNOWN_FRONTS = {
@@ -15,8 +16,7 @@ KNOWN_FRONTS = {
         (9, 103516.88621112604, [0, 503, 200, 80, 237, 170, 278, 369, 214, 397, 612]),
     ],
     "dataset2": [
-        (12, 109342.28060273975,
-         [0, 163, 114, 8, 309, 305, 123, 45, 160, 92, 93, 61, 292, 326]),
+        (12, 109342.28060273975, [0, 163, 114, 8, 309, 305, 123, 45, 160, 92, 93, 61, 292, 326]),
     ],
 }
 
@@ -51,8 +51,11 @@ def test_label_paths_are_the_known_ones(dataset1, dataset2):
 
 
 # (seed, correction points, side in m): contest-like density and sparse, infeasible ones.
-RANDOM_CASES = ([(s, 40, 40_000.0) for s in range(10)] + [(100 + s, 80, 60_000.0) for s in range(10)]
-                + [(s, 12, 60_000.0) for s in (200, 203, 205)])
+RANDOM_CASES = (
+    [(s, 40, 40_000.0) for s in range(10)]
+    + [(100 + s, 80, 60_000.0) for s in range(10)]
+    + [(s, 12, 60_000.0) for s in (200, 203, 205)]
+)
 
 
 @pytest.mark.parametrize(("seed", "n", "size"), RANDOM_CASES)
@@ -68,10 +71,12 @@ def test_label_equals_milp_on_random_instances(seed, n, size):
 
 # The data sets under tighter thresholds: long fronts, an infeasible case, and a front that
 # skips a count (data set 1 here: 15 and 17 corrections, 16 buys nothing).
-VARIANTS = [("dataset2", dict(alpha2=8, beta1=11, theta=12)),
-            ("dataset2", dict(alpha2=8, beta1=11, theta=20)),
-            ("dataset2", dict(alpha2=7, beta1=10, theta=15)),
-            ("dataset1", dict(alpha2=10, beta1=10, theta=15))]
+VARIANTS = [
+    ("dataset2", dict(alpha2=8, beta1=11, theta=12)),
+    ("dataset2", dict(alpha2=8, beta1=11, theta=20)),
+    ("dataset2", dict(alpha2=7, beta1=10, theta=15)),
+    ("dataset1", dict(alpha2=10, beta1=10, theta=15)),
+]
 
 
 @pytest.mark.parametrize(("name", "overrides"), VARIANTS)

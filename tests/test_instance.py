@@ -2,9 +2,10 @@
 
 import numpy as np
 import pytest
-from conftest import E, H, S, V, make_instance
 
 from uavplan.model import Instance, Kind, Parameters
+
+from conftest import E, H, S, V, make_instance
 
 
 def test_arrays_are_read_only():
@@ -36,9 +37,13 @@ def test_start_end_and_lookup():
 )
 def test_constructor_rejects_bad_arrays(change, message):
     """Each malformed array is rejected with a message naming its field and row."""
-    base = dict(ids=np.arange(3), coords=np.array([[0, 0, 0], [5, 0, 0], [9, 0, 0]]),
-                kinds=np.array([-1, 1, 2]), unreliable=np.zeros(3, dtype=bool),
-                params=Parameters(1, 1, 1, 1, 1, 1))
+    base = dict(
+        ids=np.arange(3),
+        coords=np.array([[0, 0, 0], [5, 0, 0], [9, 0, 0]]),
+        kinds=np.array([-1, 1, 2]),
+        unreliable=np.zeros(3, dtype=bool),
+        params=Parameters(1, 1, 1, 1, 1, 1),
+    )
     with pytest.raises(ValueError, match=message):
         Instance(**{**base, **change})
 

@@ -65,41 +65,74 @@ def test_overrides_replace_single_parameters(tmp_path):
 
 
 OWN_HEADER = (
-    "# name = \"t\"\n# alpha1 = 25\n# alpha2 = 15\n# beta1 = 20\n# beta2 = 25\n# theta = 30\n"
+    '# name = "t"\n# alpha1 = 25\n# alpha2 = 15\n# beta1 = 20\n# beta2 = 25\n# theta = 30\n'
     "# delta = 0.001\nid,x,y,z,kind,unreliable\n"
 )
 OWN_ROWS = "0,0,0,0,start,0\n1,5000,0,0,vertical,0\n2,9000,0,0,end,0\n"
 
 # (file text, extra load arguments, message the error must contain)
 BAD = {
-    "columns": (TINY.replace("1,5000,0,0,1,1", "1,5000,0,0,1"), {},
-                "row 2: field 'columns': expected 6 columns, found 5"),
+    "columns": (
+        TINY.replace("1,5000,0,0,1,1", "1,5000,0,0,1"),
+        {},
+        "row 2: field 'columns': expected 6 columns, found 5",
+    ),
     "not-a-number": (TINY.replace("5000", "abc"), {}, "row 2: field 'x': not a number: 'abc'"),
     "nan": (TINY.replace("1,5000,0,0", "1,5000,nan,0"), {}, "row 2: field 'y': must be finite"),
     "inf": (TINY.replace("1,5000,0,0", "1,5000,0,inf"), {}, "row 2: field 'z': must be finite"),
     "id": (TINY.replace("1,5000", "1.5,5000"), {}, "row 2: field 'id': not an integer: '1.5'"),
-    "duplicate": (TINY.replace("2,9000", "1,9000"), {},
-                  "row 3: field 'id': duplicate point number 1 (first on row 2)"),
-    "no-end": (TINY.replace("0,2,0", "0,0,0"), {},
-               "field 'kind': expected exactly one end point, found 0"),
-    "two-starts": (TINY.replace("0,2,0", "0,-1,0"), {},
-                   "row 3: field 'kind': expected exactly one start point, found 2 (rows 1, 3)"),
+    "duplicate": (
+        TINY.replace("2,9000", "1,9000"),
+        {},
+        "row 3: field 'id': duplicate point number 1 (first on row 2)",
+    ),
+    "no-end": (
+        TINY.replace("0,2,0", "0,0,0"),
+        {},
+        "field 'kind': expected exactly one end point, found 0",
+    ),
+    "two-starts": (
+        TINY.replace("0,2,0", "0,-1,0"),
+        {},
+        "row 3: field 'kind': expected exactly one start point, found 2 (rows 1, 3)",
+    ),
     "kind": (TINY.replace("0,0,1,1", "0,0,7,1"), {}, "row 2: field 'kind': unknown kind code '7'"),
-    "flag": (TINY.replace("0,0,1,1", "0,0,1,2"), {},
-             "row 2: field 'unreliable': unknown flag code '2'"),
-    "no-params": (TINY, {"params": None}, "field 'parameters': a contest file carries no "
-                  "parameters"),
-    "delta": (OWN_HEADER.replace("delta = 0.001", "delta = 0") + OWN_ROWS, {"params": None},
-              "row 7: field 'delta': must be positive"),
+    "flag": (
+        TINY.replace("0,0,1,1", "0,0,1,2"),
+        {},
+        "row 2: field 'unreliable': unknown flag code '2'",
+    ),
+    "no-params": (
+        TINY,
+        {"params": None},
+        "field 'parameters': a contest file carries no parameters",
+    ),
+    "delta": (
+        OWN_HEADER.replace("delta = 0.001", "delta = 0") + OWN_ROWS,
+        {"params": None},
+        "row 7: field 'delta': must be positive",
+    ),
     "theta": (TINY, {"theta": -1.0}, "field 'theta': must be positive"),
-    "impossible": (TINY, {"theta": 3.0},
-                   "field 'parameters': A -> B is impossible under these thresholds"),
-    "own-kind": (OWN_HEADER + OWN_ROWS.replace("vertical", "diagonal"), {"params": None},
-                 "row 10: field 'kind': unknown kind 'diagonal'"),
-    "own-header": (OWN_HEADER.replace("unreliable", "flag") + OWN_ROWS, {"params": None},
-                   "row 8: field 'header': expected the header id,x,y,z,kind,unreliable"),
-    "own-missing": (OWN_HEADER.replace("# theta = 30\n", "") + OWN_ROWS, {"params": None},
-                    "field 'theta': missing from the header block"),
+    "impossible": (
+        TINY,
+        {"theta": 3.0},
+        "field 'parameters': A -> B is impossible under these thresholds",
+    ),
+    "own-kind": (
+        OWN_HEADER + OWN_ROWS.replace("vertical", "diagonal"),
+        {"params": None},
+        "row 10: field 'kind': unknown kind 'diagonal'",
+    ),
+    "own-header": (
+        OWN_HEADER.replace("unreliable", "flag") + OWN_ROWS,
+        {"params": None},
+        "row 8: field 'header': expected the header id,x,y,z,kind,unreliable",
+    ),
+    "own-missing": (
+        OWN_HEADER.replace("# theta = 30\n", "") + OWN_ROWS,
+        {"params": None},
+        "field 'theta': missing from the header block",
+    ),
 }
 
 

@@ -4,10 +4,11 @@ import itertools
 import math
 
 import pytest
-from conftest import E, H, S, V, make_instance, random_instance
 
 from uavplan.model import Parameters, check
 from uavplan.solvers import enumerate_paths, label_front, solve
+
+from conftest import E, H, S, V, make_instance, random_instance
 
 EQUAL = Parameters(alpha1=10, alpha2=10, beta1=10, beta2=10, theta=10, delta=1)
 
@@ -123,7 +124,8 @@ def test_first_only_and_max_corrections(dataset1):
 
 def test_brute_force_cases_are_not_trivial():
     """The brute-force instances include infeasible ones and fronts needing 3+ corrections."""
-    fronts = [label_front(random_instance(s, n=12, size=50_000.0, width=0.3)).points
-              for s in BRUTE_SEEDS]
+    fronts = [
+        label_front(random_instance(s, n=12, size=50_000.0, width=0.3)).points for s in BRUTE_SEEDS
+    ]
     assert any(len(f) == 0 for f in fronts)
     assert any(f and f[0][0] >= 3 for f in fronts)

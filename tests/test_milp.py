@@ -2,18 +2,20 @@
 
 import numpy as np
 import pytest
-from conftest import random_instance
 
 from uavplan.model import check
 from uavplan.model.formulation import build_milp
 from uavplan.solvers import HighsMilp
 
+from conftest import random_instance
+
 
 def solution_vector(inst, data, ids):
     """The column vector of a path: its arcs, and the checker's arrival errors."""
     x = np.zeros(data.shape[1])
-    arc = {(t, h): c for c, (t, h) in enumerate(zip(data.arc_tail.tolist(),
-                                                    data.arc_head.tolist()))}
+    arc = {
+        (t, h): c for c, (t, h) in enumerate(zip(data.arc_tail.tolist(), data.arc_head.tolist()))
+    }
     rows = [inst.row_of(p) for p in ids]
     for (a, b), leg in zip(zip(rows, rows[1:]), check(inst, ids).legs):
         x[arc[(a, b)]] = 1.0
@@ -23,8 +25,12 @@ def solution_vector(inst, data, ids):
 
 def satisfied(data, x, tol=1e-9):
     ax = data.matrix @ x
-    return bool(np.all(ax >= data.row_lower - tol) and np.all(ax <= data.row_upper + tol)
-                and np.all(x >= data.col_lower - tol) and np.all(x <= data.col_upper + tol))
+    return bool(
+        np.all(ax >= data.row_lower - tol)
+        and np.all(ax <= data.row_upper + tol)
+        and np.all(x >= data.col_lower - tol)
+        and np.all(x <= data.col_upper + tol)
+    )
 
 
 def test_a_feasible_path_satisfies_every_row(dataset1):
@@ -66,5 +72,6 @@ def test_same_result_twice():
     b = HighsMilp(inst).solve("length", max_corrections=3)
     assert a.status == b.status == "optimal"
     assert a.objective == b.objective
-    np.testing.assert_array_equal(a.x[: HighsMilp(inst).data.n_arcs] > 0.5,
-                                  b.x[: HighsMilp(inst).data.n_arcs] > 0.5)
+    np.testing.assert_array_equal(
+        a.x[: HighsMilp(inst).data.n_arcs] > 0.5, b.x[: HighsMilp(inst).data.n_arcs] > 0.5
+    )

@@ -35,12 +35,17 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _add_instance_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("instance", nargs="?", default="dataset1",
-                   help="bundled name (dataset1, dataset2) or a contest CSV/XLSX or own CSV file "
-                   "(default: dataset1)")
+    p.add_argument(
+        "instance",
+        nargs="?",
+        default="dataset1",
+        help="bundled name (dataset1, dataset2) or a contest CSV/XLSX or own CSV file "
+        "(default: dataset1)",
+    )
     g = p.add_argument_group("parameters (for contest files, or to override a file's)")
-    g.add_argument("--params", choices=sorted(DATASET_PARAMETERS),
-                   help="parameter set of a reference data set")
+    g.add_argument(
+        "--params", choices=sorted(DATASET_PARAMETERS), help="parameter set of a reference data set"
+    )
     for name in REQUIRED_PARAMETERS:
         g.add_argument(f"--{name}", type=float, metavar="X")
 
@@ -52,9 +57,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     s = sub.add_parser("solve", help="exact Problem 1 front (label-setting, MILP or both)")
     _add_instance_args(s)
-    s.add_argument("--method", choices=METHODS, default="label",
-                   help="label: label-setting; milp: big-M MILP on HiGHS; certify: both, "
-                   "which must agree (default: label)")
+    s.add_argument(
+        "--method",
+        choices=METHODS,
+        default="label",
+        help="label: label-setting; milp: big-M MILP on HiGHS; certify: both, "
+        "which must agree (default: label)",
+    )
     s.add_argument("--objective", choices=OBJECTIVES, default="pareto")
     stop = s.add_argument_group("stopping criteria")
     stop.add_argument("--time-limit", type=float, metavar="S", help="wall-clock seconds")
@@ -105,22 +114,33 @@ def _solve(args: argparse.Namespace) -> int:
         if not quiet:
             print(msg, file=sys.stderr, flush=True)
 
-    result = solve(instance, method=args.method, objective=args.objective,
-                   time_limit=args.time_limit, progress=progress)
+    result = solve(
+        instance,
+        method=args.method,
+        objective=args.objective,
+        time_limit=args.time_limit,
+        progress=progress,
+    )
     if args.plot and result.front:
         from .plotting import plot_paths
 
-        plot_paths(instance, [p.report for p in result.front],
-                   f"{instance.name}: Problem 1 front ({result.method})", args.plot)
+        plot_paths(
+            instance,
+            [p.report for p in result.front],
+            f"{instance.name}: Problem 1 front ({result.method})",
+            args.plot,
+        )
     if args.json:
         print(json.dumps(result.as_dict()))
     else:
         print(result.summary())
         if result.status is Status.OPTIMAL:
-            how = ("certified: label-setting and the MILP agree on every point"
-                   if result.method == "certify" else
-                   f"proved optimal by {result.method}; --method certify cross-checks it with "
-                   "the other exact method")
+            how = (
+                "certified: label-setting and the MILP agree on every point"
+                if result.method == "certify"
+                else f"proved optimal by {result.method}; --method certify cross-checks it with "
+                "the other exact method"
+            )
             print(how)
         if args.plot and result.front:
             print(f"figure written to {args.plot}")

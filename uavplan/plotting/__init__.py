@@ -53,8 +53,13 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
         ax.scatter(xyz[sel, 0], xyz[sel, 1], xyz[sel, 2], depthshade=False, **style)
     for report in reports:
         pts = xyz[[instance.row_of(p) for p in report.path]]
-        ax.plot(pts[:, 0], pts[:, 1], pts[:, 2], lw=1.8,
-                label=f"{report.corrections} corr., {report.length / 1000:.3f} km")
+        ax.plot(
+            pts[:, 0],
+            pts[:, 1],
+            pts[:, 2],
+            lw=1.8,
+            label=f"{report.corrections} corr., {report.length / 1000:.3f} km",
+        )
     ax.set_xlabel("x (km)")
     ax.set_ylabel("y (km)")
     ax.set_zlabel("z (km)")
@@ -72,8 +77,11 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
                 sub.hlines(lim, dist / 1000 - 1.5, dist / 1000, colors=color, lw=2.5, alpha=0.5)
         sub.set_xlabel("distance flown (km)")
         sub.set_ylabel("error (units)")
-        sub.set_title(f"{report.corrections} corrections, {report.length:.1f} m "
-                      "(bars: limits at each arrival)", fontsize=9)
+        sub.set_title(
+            f"{report.corrections} corrections, {report.length:.1f} m "
+            "(bars: limits at each arrival)",
+            fontsize=9,
+        )
         sub.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
     target = Path(path)
