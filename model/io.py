@@ -25,7 +25,6 @@ import io
 import math
 import os
 import sys
-import tempfile
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, fields, replace
 from importlib import resources
@@ -34,6 +33,7 @@ from pathlib import Path
 import numpy as np
 
 from .arcs import reachability_issue
+from .files import atomic_path
 from .instance import Instance
 from .kinds import Kind
 from .parameters import DATASET_PARAMETERS, Parameters
@@ -152,16 +152,8 @@ def write_instance(instance: Instance, path: str | os.PathLike[str]) -> None:
         x, y, z = (repr(float(c)) for c in instance.coords[i])
         kind = instance.kind(i).label
         writer.writerow([int(instance.ids[i]), x, y, z, kind, int(instance.unreliable[i])])
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(out.getvalue())
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "w", encoding="utf-8", newline="") as fh:
+        fh.write(out.getvalue())
 
 
 # -- parsing ------------------------------------------------------------------------------------

@@ -1,5 +1,6 @@
 """Tests of the loaders, the writer, the bundled data and every bad-input message."""
 
+import os
 from dataclasses import replace
 from pathlib import Path
 
@@ -52,6 +53,9 @@ def test_own_format_round_trip(tmp_path):
     same(inst, back)
     assert back.name == "dataset2" and back.params.theta == 19.5
     assert [p.name for p in tmp_path.iterdir()] == ["copy.csv"]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert target.stat().st_mode & 0o777 == 0o666 & ~umask
 
 
 def test_overrides_replace_single_parameters(tmp_path):

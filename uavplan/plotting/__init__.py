@@ -2,10 +2,6 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -13,6 +9,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..model import CheckReport, Instance, Kind  # noqa: E402
+from ..model.files import atomic_path  # noqa: E402
 
 _STYLE = {
     Kind.VERTICAL: dict(c="tab:blue", s=4, label="vertical correction"),
@@ -84,13 +81,8 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
         )
         sub.legend(fontsize=7, loc="upper left")
     fig.tight_layout()
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".png")
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110, format="png")
-        os.replace(tmp, target)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=110, format="png")
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
