@@ -165,6 +165,7 @@ def _milp(
                 "status": s.status,
                 "value": s.objective,
                 "bound": s.bound,
+                "gap": s.gap,
                 "nodes": s.nodes,
                 "runtime_s": s.runtime,
             }

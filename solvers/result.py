@@ -126,10 +126,16 @@ class Result:
             "objective": self.objective,
             "status": self.status.value,
             "reason": self.reason,
-            "front": [p.as_dict() for p in self.front],
+            "front": [{**p.as_dict(), "proved_by": self.proved_by(p)} for p in self.front],
             "runtime_s": self.runtime,
             "stats": self.stats,
         }
+
+    def proved_by(self, point: FrontPoint) -> list[str]:
+        """The exact methods that proved ``point`` optimal (none if it is not proved)."""
+        if point.status is not Status.OPTIMAL:
+            return []
+        return ["label", "milp"] if self.method == "certify" else [self.method]
 
     def summary(self) -> str:
         """The front as a table, for humans."""
@@ -141,12 +147,16 @@ class Result:
                 else f"no path found ({self.status.value})"
             )
             return f"{head}\n{what}: {self.reason}"
-        rows = [f"{'corrections':>11}  {'length (m)':>14}  {'bound (m)':>14}  {'status':<10}  path"]
+        rows = [
+            f"{'corrections':>11}  {'length (m)':>14}  {'bound (m)':>14}  {'status':<10}  "
+            f"{'proved by':<10}  path"
+        ]
         for p in self.front:
             bound = f"{p.bound:14.4f}" if math.isfinite(p.bound) else f"{'-':>14}"
+            proof = "+".join(self.proved_by(p)) or "-"
             rows.append(
                 f"{p.corrections:>11}  {p.length:14.4f}  {bound}  {p.status.value:<10}  "
-                + "-".join(map(str, p.path))
+                f"{proof:<10}  " + "-".join(map(str, p.path))
             )
         tail = f"status {self.status.value}, runtime {self.runtime:.2f} s"
         return "\n".join([head, *rows, tail])

@@ -31,6 +31,7 @@ def test_solve_json_shape(tmp_path):
     assert ks == sorted(ks) == [8, 9]
     for p in data["front"]:
         assert isinstance(p["length"], float) and p["status"] == "optimal"
+        assert p["proved_by"] == ["label"]
         assert p["path"][0] == 0 and p["path"][-1] == 612
 
 
@@ -195,3 +196,22 @@ def test_installed_wheel_works_outside_the_repository(tmp_path):
         text=True,
     )
     assert json.loads(cli.stdout)["front"][0]["corrections"] == 12
+
+
+def strict_json(text):
+    """Parse JSON, refusing NaN and Infinity."""
+
+    def refuse(name):
+        raise ValueError(f"non-standard JSON constant {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_time_limited_milp_prints_strict_json(tmp_path):
+    """A MILP stopped by its time limit still prints standard JSON (null for no value)."""
+    out = run("solve", "--method", "milp", "--time-limit", "1", "--json", "--quiet", cwd=tmp_path)
+    data = strict_json(out.stdout)
+    assert data["status"] == "time_limit" and "time limit" in data["reason"]
+    assert out.returncode == (0 if data["front"] else 1)
+    legs = strict_json(run("check", "--path", "0,612,503", "--json", cwd=tmp_path).stdout)["legs"]
+    assert legs[-1]["v_limit"] is None

@@ -1,7 +1,8 @@
 """The ``uavplan`` command line: ``solve``, ``check`` and ``convert``.
 
-Exit codes: 0 success (``check``: feasible), 1 no feasible path / infeasible path, 2 bad input
-or usage (one line on stderr, nothing written).
+Exit codes: 0 success (``check``: feasible); 1 no path (``solve``: infeasible, or none found
+within the time limit) or an infeasible path (``check``); 2 bad input or usage (one line on
+stderr, nothing written).
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn
 
 from .model import (
     DATASET_PARAMETERS,
@@ -102,6 +103,21 @@ def _parse_path(text: str) -> list[int]:
         raise UsageError(f"--path: expected comma-separated point numbers, got {text!r}") from None
 
 
+def _finite(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _finite(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_finite(v) for v in value]
+    return value
+
+
+def _json(obj: dict[str, Any]) -> str:
+    """Strict JSON: a non-finite number (no incumbent, no bound) is written as null."""
+    return json.dumps(_finite(obj), allow_nan=False)
+
+
 def _solve(args: argparse.Namespace) -> int:
     if args.time_limit is not None and not (args.time_limit > 0 and math.isfinite(args.time_limit)):
         raise UsageError("--time-limit: must be a positive number of seconds")
@@ -131,7 +147,7 @@ def _solve(args: argparse.Namespace) -> int:
             args.plot,
         )
     if args.json:
-        print(json.dumps(result.as_dict()))
+        print(_json(result.as_dict()))
     else:
         print(result.summary())
         if result.status is Status.OPTIMAL:
@@ -152,7 +168,7 @@ def _check(args: argparse.Namespace) -> int:
     instance = _instance(args)
     report = check(instance, path)
     if args.json:
-        print(json.dumps(report.as_dict()))
+        print(_json(report.as_dict()))
     else:
         print(report.summary())
     return 0 if report.feasible else 1
