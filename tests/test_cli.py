@@ -213,5 +213,5 @@ def test_time_limited_milp_prints_strict_json(tmp_path):
     data = strict_json(out.stdout)
     assert data["status"] == "time_limit" and "time limit" in data["reason"]
     assert out.returncode == (0 if data["front"] else 1)
-    legs = strict_json(run("check", "--path", "0,612,503", "--json", cwd=tmp_path).stdout)["legs"]
+    legs = strict_json(run("check", "--path", "0,503,0", "--json", cwd=tmp_path).stdout)["legs"]
     assert legs[-1]["v_limit"] is None
