@@ -4,6 +4,8 @@ import itertools
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from uavplan.model import Parameters, check
 from uavplan.solvers import enumerate_paths, label_front, solve
@@ -129,3 +131,22 @@ def test_brute_force_cases_are_not_trivial():
     ]
     assert any(len(f) == 0 for f in fronts)
     assert any(f and f[0][0] >= 3 for f in fronts)
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.integers(8, 30), st.floats(35_000.0, 55_000.0))
+def test_every_returned_path_is_feasible_and_the_front_is_consistent(seed, n, size):
+    """On random instances every front path passes the checker, lengths fall strictly as
+    corrections rise, and no enumerated path beats a front point with no more corrections."""
+    inst = random_instance(seed, n=n, size=size, width=0.4)
+    result = solve(inst)
+    front = result.front
+    assert [p.corrections for p in front] == sorted({p.corrections for p in front})
+    assert all(a.length > b.length for a, b in itertools.pairwise(front))
+    for p in front:
+        assert check(inst, p.path).feasible
+    if front:
+        for rows, length in enumerate_paths(inst, front[0].length):
+            k = len(rows) - 2
+            best = min((p.length for p in front if p.corrections <= k), default=math.inf)
+            assert length >= best - 1e-6
