@@ -134,6 +134,8 @@ def load(
                 instance = _parse_contest_rows(_csv_rows(text), label, base, overrides)
     except UnicodeDecodeError as exc:
         raise InstanceError(label, f"not a UTF-8 text file ({exc.reason})") from None
+    except csv.Error as exc:
+        raise InstanceError(label, f"not a readable CSV file ({exc})") from None
     except OSError as exc:
         raise InstanceError(label, exc.strerror or str(exc)) from None
     return _finish(instance, label)

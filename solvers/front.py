@@ -205,18 +205,31 @@ def _milp(
     k_min = round(first.objective)
     if objective == "min-corrections":
         s = run("length", max_corrections=k_min)
-        return done([point(s)], _overall([s]))
+        if s.status != "optimal":
+            return done(
+                [point(s if s.x is not None else first)],
+                Status.TIME_LIMIT,
+                f"time limit reached before the shortest path with {k_min} corrections was proved",
+            )
+        return done([point(s)], Status.OPTIMAL)
     shortest = run("length")
     if shortest.status != "optimal":
         return done(
-            [point(shortest)] if shortest.x is not None else [],
+            [point(shortest if shortest.x is not None else first)],
             Status.TIME_LIMIT,
             "time limit reached before the shortest length was proved",
         )
     if objective == "min-length":
         lex = run("corrections", max_length=shortest.objective * (1 + 1e-9) + 1e-6)
-        s = run("length", max_corrections=round(lex.objective))
-        return done([point(s)], _overall([lex, s]))
+        s = run("length", max_corrections=round(lex.objective)) if lex.status == "optimal" else lex
+        if s.status != "optimal":
+            return done(
+                [point(shortest)],
+                Status.TIME_LIMIT,
+                "time limit reached before the fewest corrections at the shortest length "
+                "were proved",
+            )
+        return done([point(s)], Status.OPTIMAL)
     points: list[FrontPoint] = []
     statuses = []
     k = k_min
@@ -235,11 +248,14 @@ def _milp(
         if s.status != "optimal" or same_length(p.length, shortest.objective):
             break
         k += 1
-    return done(points, _overall(statuses))
-
-
-def _overall(solves: list[MilpSolve]) -> Status:
-    return Status.OPTIMAL if all(s.status == "optimal" for s in solves) else Status.TIME_LIMIT
+    if all(s.status == "optimal" for s in statuses):
+        return done(points, Status.OPTIMAL)
+    return done(
+        points,
+        Status.TIME_LIMIT,
+        f"time limit reached in the ε-constraint sweep at {k} corrections; "
+        "points before it are proved",
+    )
 
 
 def _certify(

@@ -172,3 +172,19 @@ def test_a_named_set_replaces_a_files_parameters(tmp_path):
     """--params on an own file or bundled name swaps in that set; overrides still apply."""
     inst = load("dataset2", params="dataset1", theta=28)
     assert inst.n == 327 and inst.params == replace(DATASET_PARAMETERS["dataset1"], theta=28)
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        (b"", "expected at least two points, found 0"),
+        (b"\xff\xfe\x00", "not a UTF-8 text file"),
+        (b"0," + b"9" * 200_000 + b"\n", "not a readable CSV file"),
+    ],
+)
+def test_unreadable_files(content, message, tmp_path):
+    """Empty, binary or malformed CSV files give one-line errors, not tracebacks."""
+    path = tmp_path / "f.csv"
+    path.write_bytes(content)
+    with pytest.raises(InstanceError, match=message):
+        load(path, params="dataset1")
