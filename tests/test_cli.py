@@ -215,3 +215,18 @@ def test_time_limited_milp_prints_strict_json(tmp_path):
     assert out.returncode == (0 if data["front"] else 1)
     legs = strict_json(run("check", "--path", "0,503,0", "--json", cwd=tmp_path).stdout)["legs"]
     assert legs[-1]["v_limit"] is None
+
+
+def test_a_method_bug_exits_3(monkeypatch, capsys):
+    """A path the checker rejects stops the command with exit code 3, never a warning."""
+    from uavplan import cli
+    from uavplan.solvers import CheckerRejected
+
+    def broken(*args, **kwargs):
+        raise CheckerRejected("label returned path [0, 326] that the checker rejects")
+
+    monkeypatch.setattr(cli, "solve", broken)
+    assert cli.main(["solve", "dataset2", "--json"]) == 3
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.count("\n") == 1
+    assert "internal error" in captured.err

@@ -2,7 +2,8 @@
 
 Exit codes: 0 success (``check``: feasible); 1 no path (``solve``: infeasible, or none found
 within the time limit) or an infeasible path (``check``); 2 bad input or usage (one line on
-stderr, nothing written).
+stderr, nothing written); 3 a method returned a path the checker rejects, or the two exact
+methods disagree (a bug).
 """
 
 from __future__ import annotations
@@ -23,7 +24,14 @@ from .model import (
     write_instance,
 )
 from .model.io import REQUIRED_PARAMETERS
-from .solvers import METHODS, OBJECTIVES, Status, solve
+from .solvers import (
+    METHODS,
+    OBJECTIVES,
+    CertificationError,
+    CheckerRejected,
+    Status,
+    solve,
+)
 
 
 class UsageError(Exception):
@@ -190,6 +198,9 @@ def main(argv: list[str] | None = None) -> int:
     except (UsageError, InstanceError) as exc:
         print(f"uavplan: error: {exc}", file=sys.stderr)
         return 2
+    except (CheckerRejected, CertificationError) as exc:
+        print(f"uavplan: internal error (a bug, please report it): {exc}", file=sys.stderr)
+        return 3
 
 
 if __name__ == "__main__":
