@@ -176,11 +176,14 @@ def _milp(
         )
         return s
 
-    def point(s: MilpSolve) -> FrontPoint:
-        status = Status.OPTIMAL if s.status == "optimal" else Status.TIME_LIMIT
-        # A corrections solve bounds corrections, not length: fall back to the chain bound.
-        bound = s.bound if s.objective_name == "length" else chain_bound
-        return certified_point(instance, instance.ids_of(rows_of(s)), status, bound, "milp")
+    def point(s: MilpSolve, proved: bool, bound: float) -> FrontPoint:
+        """The incumbent of ``s`` as a front point; ``bound`` is a proved length bound for it."""
+        status = Status.OPTIMAL if proved else Status.TIME_LIMIT
+        rows = instance.ids_of(rows_of(s))
+        return certified_point(instance, rows, status, max(bound, chain_bound), "milp")
+
+    def shorter(*points: FrontPoint) -> FrontPoint:
+        return min(points, key=lambda p: p.length)
 
     def done(points: list[FrontPoint], status: Status, reason: str | None = None) -> Result:
         return Result(
@@ -198,64 +201,69 @@ def _milp(
     if first.status == "infeasible":
         return done([], Status.INFEASIBLE, "HiGHS proved that no path satisfies the error limits")
     if first.status != "optimal":
-        pts = [point(first)] if first.x is not None else []
         return done(
-            pts, Status.TIME_LIMIT, "time limit reached before the fewest corrections were proved"
+            [point(first, False, chain_bound)] if first.x is not None else [],
+            Status.TIME_LIMIT,
+            "time limit reached before the fewest corrections were proved",
         )
     k_min = round(first.objective)
     if objective == "min-corrections":
         s = run("length", max_corrections=k_min)
-        if s.status != "optimal":
-            return done(
-                [point(s if s.x is not None else first)],
-                Status.TIME_LIMIT,
-                f"time limit reached before the shortest path with {k_min} corrections was proved",
-            )
-        return done([point(s)], Status.OPTIMAL)
+        if s.status == "optimal":
+            return done([point(s, True, s.bound)], Status.OPTIMAL)
+        found = [point(x, False, s.bound) for x in (s, first) if x.x is not None]
+        return done(
+            [shorter(*found)],
+            Status.TIME_LIMIT,
+            f"time limit reached before the shortest path with {k_min} corrections was proved",
+        )
     shortest = run("length")
     if shortest.status != "optimal":
+        found = [point(x, False, shortest.bound) for x in (shortest, first) if x.x is not None]
         return done(
-            [point(shortest if shortest.x is not None else first)],
+            [shorter(*found)],
             Status.TIME_LIMIT,
             "time limit reached before the shortest length was proved",
         )
     if objective == "min-length":
         lex = run("corrections", max_length=shortest.objective * (1 + 1e-9) + 1e-6)
-        s = run("length", max_corrections=round(lex.objective)) if lex.status == "optimal" else lex
-        if s.status != "optimal":
-            return done(
-                [point(shortest)],
-                Status.TIME_LIMIT,
-                "time limit reached before the fewest corrections at the shortest length "
-                "were proved",
-            )
-        return done([point(s)], Status.OPTIMAL)
+        if lex.status == "optimal":
+            s = run("length", max_corrections=round(lex.objective))
+            if s.status == "optimal":
+                return done([point(s, True, s.bound)], Status.OPTIMAL)
+        best = lex if lex.x is not None else shortest
+        return done(
+            [point(best, False, shortest.bound)],
+            Status.TIME_LIMIT,
+            "time limit reached before the fewest corrections at the shortest length were proved",
+        )
     points: list[FrontPoint] = []
-    statuses = []
     k = k_min
     while True:
         s = run("length", max_corrections=k)
-        statuses.append(s)
-        if s.x is None:
-            break
-        p = point(s)
-        if (
-            not points
-            or p.length < points[-1].length
-            and not same_length(p.length, points[-1].length)
+        if s.status != "optimal":
+            if s.x is not None:
+                p = point(s, False, s.bound)
+            elif not points:
+                p = point(first, False, s.bound)  # first has k_min = k corrections
+            else:
+                p = None
+            if p is not None and (not points or p.length < points[-1].length):
+                points.append(p)
+            return done(
+                points,
+                Status.TIME_LIMIT,
+                f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
+                "before it are proved",
+            )
+        p = point(s, True, s.bound)
+        if not points or (
+            p.length < points[-1].length and not same_length(p.length, points[-1].length)
         ):
             points.append(p)
-        if s.status != "optimal" or same_length(p.length, shortest.objective):
-            break
+        if same_length(p.length, shortest.objective):
+            return done(points, Status.OPTIMAL)
         k += 1
-    if all(s.status == "optimal" for s in statuses):
-        return done(points, Status.OPTIMAL)
-    return done(
-        points,
-        Status.TIME_LIMIT,
-        f"time limit reached in the ε-constraint sweep at {k} corrections; "
-        "points before it are proved",
-    )
 
 
 def _certify(
