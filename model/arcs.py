@@ -120,13 +120,6 @@ class CandidateArcs:
         dist.setflags(write=False)
         return dist
 
-    @cached_property
-    def distance_from_start(self) -> np.ndarray:
-        """Shortest length (m) from A to each row over candidate arcs; ``inf`` if none."""
-        dist = dijkstra(self.matrix, directed=True, indices=self.start)
-        dist.setflags(write=False)
-        return dist
-
 
 def reachability_issue(instance: Instance) -> str | None:
     """Return why no path from A to B can exist under the leg-length limits, or ``None``.

@@ -36,7 +36,7 @@ from .arcs import reachability_issue
 from .files import atomic_path
 from .instance import Instance
 from .kinds import Kind
-from .parameters import DATASET_PARAMETERS, Parameters
+from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -324,14 +324,13 @@ def _parse_own(
             label, f"missing from the header block: {', '.join(missing)}", header_row, missing[0]
         )
     params_in = {k: v for k, v in values.items() if k != "name"}
-    for key, value in params_in.items():
-        if key not in overrides:
-            try:
-                Parameters(**{**_DUMMY, key: value})  # type: ignore[arg-type]
-            except ValueError as exc:
-                raise InstanceError(label, str(exc).split(": ", 1)[-1], where[key], key) from None
     params = (
-        _parameters(label, None, {**params_in, **overrides})
+        _parameters(
+            label,
+            None,
+            {**params_in, **overrides},
+            {k: row for k, row in where.items() if k not in overrides},
+        )
         if base is None
         else _parameters(label, base, overrides)
     )
@@ -363,10 +362,14 @@ def _parse_own(
     return _assemble(records, label, params, str(name))
 
 
-_DUMMY = dict.fromkeys(REQUIRED_PARAMETERS, 1.0)
-
-
-def _parameters(label: str, base: Parameters | None, overrides: Mapping[str, object]) -> Parameters:
+def _parameters(
+    label: str,
+    base: Parameters | None,
+    overrides: Mapping[str, object],
+    rows: Mapping[str, int] | None = None,
+) -> Parameters:
+    """Build the parameters; an invalid value is reported with its field and, from ``rows``,
+    the header row it came from."""
     unknown = [k for k in overrides if k not in PARAMETER_NAMES]
     if unknown:
         raise InstanceError(label, f"unknown parameter {unknown[0]!r}", field=unknown[0])
@@ -380,19 +383,13 @@ def _parameters(label: str, base: Parameters | None, overrides: Mapping[str, obj
                 + f" (missing {', '.join(missing)})",
                 field="parameters",
             )
-        try:
-            return Parameters(**overrides)  # type: ignore[arg-type]
-        except ValueError as exc:
-            raise InstanceError(label, str(exc).split(": ", 1)[-1], field=_field_of(exc)) from None
     try:
+        if base is None:
+            return Parameters(**overrides)  # type: ignore[arg-type]
         return replace(base, **overrides)  # type: ignore[arg-type]
-    except ValueError as exc:
-        raise InstanceError(label, str(exc).split(": ", 1)[-1], field=_field_of(exc)) from None
-
-
-def _field_of(exc: ValueError) -> str:
-    text = str(exc)
-    return text.split("'")[1] if text.startswith("field '") else "parameters"
+    except ParameterError as exc:
+        row = (rows or {}).get(exc.field)
+        raise InstanceError(label, exc.reason, row, exc.field) from None
 
 
 def _assemble(records: list[_Record], label: str, params: Parameters, name: str) -> Instance:

@@ -13,6 +13,14 @@ from dataclasses import asdict, dataclass, fields
 from .kinds import Kind
 
 
+class ParameterError(ValueError):
+    """An invalid parameter value; ``field`` names it and ``reason`` says what is wrong."""
+
+    def __init__(self, field: str, reason: str) -> None:
+        self.field, self.reason = field, reason
+        super().__init__(f"field '{field}': {reason}")
+
+
 @dataclass(frozen=True)
 class Parameters:
     """Limits and rates of the error model.
@@ -52,19 +60,19 @@ class Parameters:
         for f in fields(self):
             value = getattr(self, f.name)
             if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise ValueError(f"field '{f.name}': expected a number, got {value!r}")
+                raise ParameterError(f.name, f"expected a number, got {value!r}")
             if not math.isfinite(value):
-                raise ValueError(f"field '{f.name}': must be finite, got {value!r}")
+                raise ParameterError(f.name, f"must be finite, got {value!r}")
             object.__setattr__(self, f.name, float(value))
         for name in ("alpha1", "alpha2", "beta1", "beta2", "theta", "delta", "turning_radius"):
             if getattr(self, name) <= 0:
-                raise ValueError(f"field '{name}': must be positive, got {getattr(self, name)!r}")
+                raise ParameterError(name, f"must be positive, got {getattr(self, name)!r}")
         if not 0 < self.success_probability <= 1:
-            raise ValueError(
-                f"field 'success_probability': must lie in (0, 1], got {self.success_probability!r}"
+            raise ParameterError(
+                "success_probability", f"must lie in (0, 1], got {self.success_probability!r}"
             )
         if self.failure_cap < 0:
-            raise ValueError(f"field 'failure_cap': must be >= 0, got {self.failure_cap!r}")
+            raise ParameterError("failure_cap", f"must be >= 0, got {self.failure_cap!r}")
 
     def limits(self, kind: Kind) -> tuple[float, float]:
         """Return the (vertical, horizontal) error limits on arrival at a point of ``kind``.

@@ -90,6 +90,7 @@ class HighsMilp:
             self.highs = highspy.Highs()
         for key, value in OPTIONS.items():
             self.highs.setOptionValue(key, value)
+        self._cap_row: int | None = None  # row "length <= cap", added on first use
         self._pass_model()
 
     def _pass_model(self) -> None:
@@ -154,7 +155,7 @@ class HighsMilp:
     def _set_length_cap(self, max_length: float) -> None:
         """Keep one extra row ``length <= max_length``, added on first use."""
         h, data = self.highs, self.data
-        if not hasattr(self, "_cap_row"):
+        if self._cap_row is None:
             if math.isinf(max_length):
                 return
             idx = np.flatnonzero(data.length).astype(np.int32)

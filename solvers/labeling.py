@@ -160,7 +160,6 @@ def _relaxed_front(
         stats.layers += 1
         if time.perf_counter() > deadline:
             return front, False
-        f = np.asarray(frontier)
         fnode = np.asarray([node[x] for x in frontier])
         fL = np.asarray([Ls[x] for x in frontier])
         fv = np.asarray([vs[x] for x in frontier])
@@ -171,7 +170,7 @@ def _relaxed_front(
         if ok.any():
             pick = int(np.flatnonzero(ok)[np.argmin(LB[ok])])
             best = float(LB[pick])
-            front.append((k, best, _rows(node, parent, int(f[pick])) + [end]))
+            front.append((k, best, _rows(node, parent, frontier[pick]) + [end]))
             if first_only:
                 return front, True
         if max_corrections is not None and k >= max_corrections:
