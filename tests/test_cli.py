@@ -2,6 +2,7 @@
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -142,7 +143,15 @@ def test_bad_input_one_line_exit_2_nothing_written(args, message, tmp_path):
 
 def test_installed_wheel_works_outside_the_repository(tmp_path):
     """A wheel built from the repository installs and finds its bundled data elsewhere."""
-    wheels, site = tmp_path / "wheels", tmp_path / "site"
+    wheels, site, src = tmp_path / "wheels", tmp_path / "site", tmp_path / "src"
+    # Build from a copy, so the build leaves nothing (build/, *.egg-info) in the source tree.
+    shutil.copytree(
+        ROOT,
+        src,
+        ignore=shutil.ignore_patterns(
+            ".venv", ".git", "build", "*.egg-info", "__pycache__", ".*_cache", ".hypothesis"
+        ),
+    )
     subprocess.run(
         [
             sys.executable,
@@ -154,7 +163,7 @@ def test_installed_wheel_works_outside_the_repository(tmp_path):
             "--no-build-isolation",
             "-w",
             str(wheels),
-            str(ROOT),
+            str(src),
         ],
         check=True,
         cwd=tmp_path,
