@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.csgraph import dijkstra
+from scipy.sparse.csgraph import dijkstra, shortest_path
 from scipy.spatial import cKDTree
 
 from .kinds import Kind
@@ -119,6 +119,21 @@ class CandidateArcs:
         dist = dijkstra(self.matrix.T.tocsr(), directed=True, indices=self.end)
         dist.setflags(write=False)
         return dist
+
+    @cached_property
+    def corrections_to_end(self) -> np.ndarray:
+        """Fewest correction points between each row and B on any arc path; ``inf`` if none.
+
+        A path from row ``i`` to B over ``m`` arcs passes ``m - 1`` points strictly between, and
+        each of them is a correction, so this (a breadth-first search from B, errors ignored) is
+        a lower bound on the corrections still to make after ``i``. B itself has 0.
+        """
+        hops = shortest_path(
+            self.matrix.T.tocsr(), directed=True, unweighted=True, indices=self.end
+        )
+        needed = np.maximum(hops - 1.0, 0.0)
+        needed.setflags(write=False)
+        return needed
 
 
 def reachability_issue(instance: Instance) -> str | None:

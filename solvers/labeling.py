@@ -8,9 +8,9 @@ corrections -- and a path for each point.
 State
     A label is a partial path from A to a point ``j`` (the correction at ``j`` made) and carries
     its length ``L``, its number of corrections ``k``, and the errors ``(v, h)`` *after* the
-    correction at ``j``. For Problem 1 one of them is zero (the one ``j`` corrects), but the code
-    keeps both, so that Problem 3's two-dimensional residual fits the same machinery. The future
-    of a label depends only on ``(j, v, h)`` and on which points it has visited.
+    correction at ``j``. The error ``j`` corrects is zero, so the state is ``L`` and the other
+    error, the *residual* ``r`` (``h`` at a vertical point, ``v`` at a horizontal one, 0 at A).
+    The future of a label depends only on ``(j, r)`` and on which points it has visited.
 
 Extension
     Along a candidate arc ``(j, m)`` of length ``d``: ``v' = v + delta d``, ``h' = h + delta d``
@@ -20,24 +20,51 @@ Extension
 
 Layers
     Labels are created layer by layer in ``k``: layer ``k + 1`` is made by extending every label
-    of layer ``k``. The arrivals at B from layer ``k`` give the shortest path with exactly ``k``
-    corrections among the labels kept; it is a new front point iff it is shorter than every
-    front point with fewer corrections.
+    of layer ``k`` at once, as numpy arrays over the CSR arcs (in chunks of at most
+    :data:`CHUNK_ARCS` extensions). The arrivals at B from layer ``k`` give the shortest path
+    with exactly ``k`` corrections among the labels kept.
 
 Dominance (safe)
     Label X dominates label Y at the same point if ``k_X <= k_Y``, ``L_X <= L_Y``,
-    ``v_X <= v_Y``, ``h_X <= h_Y`` and X's visited critical points are a subset of Y's. Every
+    ``r_X <= r_Y`` and X's visited critical points are those of Y (the relaxation below). Every
     completion of Y is then a completion of X (the limits are monotone in the errors, and IEEE
     rounding is monotone, so this holds for the computed doubles too) with no more corrections
-    and no greater length, so dropping Y loses no front point. Layers are processed in
-    increasing ``k``, so a new label can only dominate labels of its own layer.
+    and no greater length, so dropping Y loses no front point. Layers come in increasing ``k``,
+    so the labels kept so far (all layers) and the new layer's candidates are merged per point:
+    sorted by ``(point, mask, L, r, old first)``, an entry survives iff its ``r`` is strictly
+    below every ``r`` before it in its group -- an exact two-dimensional Pareto filter (ranks
+    of ``r`` are compared as integers; no tolerance enters).
 
-Bound pruning (safe)
-    ``lb(m)``, the shortest length from ``m`` to B over candidate arcs ignoring errors (a
-    backward Dijkstra), bounds every completion from below. When the best front point found so
-    far has length ``U`` with at most ``k`` corrections, a label with ``L + lb(m) >= U + tol``
-    (``tol`` = 1e-6 m absorbs summation-order rounding) has only completions of length at least
-    ``U`` with more corrections: they are dominated, and it is dropped.
+Bounds (safe)
+    ``lb(m)`` is the shortest length from ``m`` to B over candidate arcs ignoring errors (a
+    backward Dijkstra; it is never below the straight-line distance to B) and ``c(m)`` the
+    fewest correction points between ``m`` and B (a backward breadth-first search). Every
+    completion of a label ``(k, L)`` at ``m`` has at least ``k + c(m)`` corrections and length
+    at least ``L + lb(m)`` up to rounding, which ``tol`` = :data:`BOUND_TOL` (1e-6 m) absorbs.
+    Let ``U(q)`` be the shortest *known* feasible path with at most ``q`` corrections (front
+    points found so far, and the upper-bound paths below). The label is dropped when
+    ``L + lb(m) >= U(k + c(m)) + tol``: each completion, with ``q >= k + c(m)`` corrections,
+    is then no shorter than a known path with no more corrections. With a cap ``K`` on the
+    corrections, a label with ``k + c(m) > K`` is dropped too.
+
+Upper bounds
+    Before the exact search, a beam search -- the same layers, keeping in each layer only the
+    :data:`BEAM_WIDTH` labels with fewest corrections still needed ``c(m)``, then smallest
+    ``L + lb(m)`` -- finds feasible paths at a fraction of the cost; the caller may add its own
+    (a heuristic's). Each goes through the checker and must be elementary. They only feed
+    ``U``; the front is the Pareto filter of the exact search's arrivals and these paths.
+
+Exactness
+    Take a front point ``(k*, L*)``, the shortest length with at most ``k*`` corrections, and a
+    path P attaining it. Follow P's labels layer by layer. If all are kept, the search arrives
+    at B with ``k*`` corrections and length ``L*``. If one is dominated, the dominating label's
+    completion along P's remaining legs is a path with no more corrections and no greater
+    length, which attains the same front value; repeat the argument with it (there are finitely
+    many labels and each step strictly lowers ``(creation order)``). If one is dropped by a
+    bound, a known path has at most ``k*`` corrections and length at most ``L*``, so it attains
+    the front value too, and the final Pareto filter keeps one of them. So every front value is
+    reached, and nothing shorter than a front value is ever reported because every reported
+    path is feasible (the checker confirms it).
 
 Elementarity (decremental state-space relaxation)
     Paths must not repeat a point. Tracking every visited point would make dominance useless,
@@ -46,6 +73,7 @@ Elementarity (decremental state-space relaxation)
     pointwise lower bound on the elementary front. If every front path it returns is elementary,
     each is feasible for the true problem and so optimal for it; otherwise the repeated points
     join C and the relaxation is solved again. C only grows, so this terminates; C starts empty.
+    Elementary arrivals of a round are feasible and become upper-bound paths of the next.
 
 The :func:`enumerate_paths` generator lists every elementary feasible path up to a length bound,
 for methods (Problem 2) that must evaluate all candidates under another length model.
@@ -55,17 +83,24 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..model import Instance, Kind
+from ..model import Instance, Kind, check
 
 BOUND_TOL = 1e-6
 """Slack (m) in bound pruning, absorbing rounding differences between summation orders."""
 
 MAX_CRITICAL = 64
+"""Most critical points the elementarity relaxation tracks (one bit each)."""
+
+CHUNK_ARCS = 1 << 20
+"""Most label extensions formed at once (bounds the working memory of a layer)."""
+
+BEAM_WIDTH = 64
+"""Labels kept per layer by the upper-bound beam search."""
 
 
 @dataclass
@@ -78,6 +113,8 @@ class LabelStats:
     layers: int = 0
     rounds: int = 0
     critical: list[int] = field(default_factory=list)
+    upper_bound_paths: int = 0
+    beam_seconds: float = 0.0
 
 
 @dataclass
@@ -89,156 +126,231 @@ class LabelFront:
     stats: LabelStats
 
 
-class _Store:
-    """Growable columns of the labels kept at one point."""
-
-    __slots__ = ("L", "v", "h", "mask", "layer", "alive", "count")
+class _Labels:
+    """Append-only point and parent columns of every label kept, to rebuild paths."""
 
     def __init__(self) -> None:
-        self.count = 0
-        self.L = np.empty(8)
-        self.v = np.empty(8)
-        self.h = np.empty(8)
-        self.mask = np.empty(8, dtype=np.uint64)
-        self.layer = np.empty(8, dtype=np.int64)
-        self.alive = np.empty(8, dtype=np.int64)  # label number, -1 once dominated
+        self.size = 0
+        self.node = np.empty(1024, dtype=np.int64)
+        self.parent = np.empty(1024, dtype=np.int64)
 
-    def add(self, L: float, v: float, h: float, mask: int, layer: int, label: int) -> None:
-        if self.count == self.L.size:
-            for name in ("L", "v", "h", "mask", "layer", "alive"):
-                old = getattr(self, name)
-                new = np.empty(2 * old.size, dtype=old.dtype)
-                new[: old.size] = old
+    def extend(self, node: np.ndarray, parent: np.ndarray) -> np.ndarray:
+        """Append labels; return their numbers."""
+        n0, n1 = self.size, self.size + node.size
+        if n1 > self.node.size:
+            cap = max(2 * self.node.size, n1)
+            for name in ("node", "parent"):
+                new = np.empty(cap, dtype=np.int64)
+                new[:n0] = getattr(self, name)[:n0]
                 setattr(self, name, new)
-        c = self.count
-        self.L[c], self.v[c], self.h[c] = L, v, h
-        self.mask[c], self.layer[c], self.alive[c] = mask, layer, label
-        self.count = c + 1
+        self.node[n0:n1], self.parent[n0:n1] = node, parent
+        self.size = n1
+        return np.arange(n0, n1)
+
+    def rows(self, label: int) -> list[int]:
+        rows = []
+        while label >= 0:
+            rows.append(int(self.node[label]))
+            label = int(self.parent[label])
+        return rows[::-1]
 
 
-def _relaxed_front(
+class _Known:
+    """The shortest known feasible length with at most ``q`` corrections, ``U(q)``."""
+
+    def __init__(self) -> None:
+        self.points: list[tuple[int, float, list[int]]] = []
+        self._k = np.empty(0, dtype=np.int64)
+        self._L = np.empty(0)
+
+    def add(self, k: int, length: float, rows: list[int]) -> None:
+        self.points.append((k, length, rows))
+        ks = np.array([p[0] for p in self.points])
+        order = np.argsort(ks, kind="stable")
+        self._k = ks[order]
+        self._L = np.minimum.accumulate(np.array([p[1] for p in self.points])[order])
+
+    def __call__(self, q: np.ndarray | int) -> np.ndarray:
+        idx = np.searchsorted(self._k, q, side="right") - 1
+        if not self._k.size:
+            return np.full(np.shape(idx), np.inf)
+        return np.where(idx >= 0, self._L[np.maximum(idx, 0)], np.inf)
+
+    def min_corrections(self) -> int | None:
+        return int(self._k[0]) if self._k.size else None
+
+
+class _Arcs:
+    """Per-arc and per-point arrays the layers read, derived once per search."""
+
+    def __init__(self, instance: Instance, critical: list[int]) -> None:
+        arcs, prm, kinds, n = instance.arcs, instance.params, instance.kinds, instance.n
+        self.vertical = kinds == Kind.VERTICAL
+        horizontal = kinds == Kind.HORIZONTAL
+        vlim, hlim = np.full(n, -np.inf), np.full(n, -np.inf)
+        vlim[self.vertical], hlim[self.vertical] = prm.alpha1, prm.alpha2
+        vlim[horizontal], hlim[horizontal] = prm.beta1, prm.beta2
+        self.lb = np.asarray(arcs.distance_to_end)
+        self.needed = np.asarray(arcs.corrections_to_end)
+        heads = arcs.heads
+        into_end = heads == instance.end
+        # Arcs into B are handled apart (strict limits, no correction); the rest are corrections.
+        self.to_end = np.full(n, np.inf)
+        self.to_end[arcs.tails[into_end]] = arcs.lengths[into_end]
+        self.correction = ~into_end
+        self.vlim, self.hlim = vlim[heads], hlim[heads]
+        self.head_lb, self.head_needed = self.lb[heads], self.needed[heads]
+        self.head_vertical = self.vertical[heads]
+        self.node_bit = np.zeros(n, dtype=np.uint64)
+        for b, row in enumerate(critical):
+            self.node_bit[row] = np.uint64(1 << b)
+        self.head_bit = self.node_bit[heads]
+        self.use_masks = bool(critical)
+
+
+def _survivors(
+    node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, n_old: int, masks: bool
+) -> np.ndarray:
+    """Which entries no other entry dominates; the first ``n_old`` win exact ties."""
+    is_new = np.arange(node.size) >= n_old
+    order = np.lexsort((is_new, r, L, mask, node) if masks else (is_new, r, L, node))
+    s_node = node[order]
+    first = np.empty(order.size, dtype=bool)
+    first[:1] = True
+    first[1:] = s_node[1:] != s_node[:-1]
+    if masks:
+        s_mask = mask[order]
+        first[1:] |= s_mask[1:] != s_mask[:-1]
+    group = np.cumsum(first) - 1
+    rank = np.unique(r[order], return_inverse=True)[1].astype(np.int64).ravel()
+    # Offsetting each group below the previous one lets one running minimum serve all groups.
+    key = rank - group * (int(rank.max(initial=0)) + 2)
+    running = np.minimum.accumulate(key)
+    before = np.empty_like(running)
+    before[1:] = running[:-1]
+    before[first] = np.iinfo(np.int64).max
+    keep = np.empty(order.size, dtype=bool)
+    keep[order] = key < before
+    return keep
+
+
+def _search(
     instance: Instance,
     critical: list[int],
+    known: _Known,
+    *,
     max_corrections: int | None,
-    first_only: bool,
+    first_only: bool = False,
+    prune: bool,
+    beam: int | None,
     deadline: float,
     stats: LabelStats,
 ) -> tuple[list[tuple[int, float, list[int]]], bool]:
-    arcs, prm = instance.arcs, instance.params
-    end, delta = instance.end, prm.delta
-    kinds = instance.kinds
-    n = instance.n
-    vlim = np.full(n, -np.inf)
-    hlim = np.full(n, -np.inf)
-    vlim[kinds == Kind.VERTICAL], hlim[kinds == Kind.VERTICAL] = prm.alpha1, prm.alpha2
-    vlim[kinds == Kind.HORIZONTAL], hlim[kinds == Kind.HORIZONTAL] = prm.beta1, prm.beta2
-    lb = np.asarray(arcs.distance_to_end)
-    heads, lengths = arcs.heads, arcs.lengths
-    # Arcs into B are handled apart (strict limits, no correction); the rest are corrections.
-    into_end = heads == end
-    corr = ~into_end
-    to_end = np.full(n, np.inf)
-    to_end[arcs.tails[into_end]] = lengths[into_end]
-    arc_vlim, arc_hlim, arc_lb = vlim[heads], hlim[heads], lb[heads]
-    arc_vreset = kinds[heads] == Kind.VERTICAL
-    bit = {row: 1 << b for b, row in enumerate(critical)}
-    arc_bit = np.zeros(heads.size, dtype=np.uint64)
-    for row, b in bit.items():
-        arc_bit[heads == row] = b
-    use_masks = bool(critical)
+    """One layered search; return its front arrivals and whether it ran to the end.
 
-    node, parent = [instance.start], [-1]
-    Ls, vs, hs, masks = [0.0], [0.0], [0.0], [bit.get(instance.start, 0)]
-    stores = [_Store() for _ in range(n)]
-    frontier = [0]
-    alive_at: dict[int, tuple[_Store, int]] = {}
-    front: list[tuple[int, float, list[int]]] = []
-    best = math.inf
+    With ``first_only``, stop at the first arrival at B. With ``beam`` set, only that many
+    labels per layer are kept: a heuristic, not exact.
+    """
+    end, delta, theta = instance.end, instance.params.delta, instance.params.theta
+    t = _Arcs(instance, critical)
+    indptr, heads, lengths = instance.arcs.indptr, instance.arcs.heads, instance.arcs.lengths
+    labels = _Labels()
+    f_lab = labels.extend(np.array([instance.start]), np.array([-1]))
+    f_node = np.array([instance.start], dtype=np.int64)
+    f_L, f_r, f_mask = np.zeros(1), np.zeros(1), t.node_bit[f_node]
+    kept = {
+        "node": np.empty(0, dtype=np.int64),
+        "mask": np.empty(0, dtype=np.uint64),
+        "L": np.empty(0),
+        "r": np.empty(0),
+    }
+    arrivals: list[tuple[int, float, list[int]]] = []
     k = 0
-    theta = prm.theta
-    while frontier:
+    while f_node.size:
         stats.layers += 1
         if time.perf_counter() > deadline:
-            return front, False
-        fnode = np.asarray([node[x] for x in frontier])
-        fL = np.asarray([Ls[x] for x in frontier])
-        fv = np.asarray([vs[x] for x in frontier])
-        fh = np.asarray([hs[x] for x in frontier])
-        dB = to_end[fnode]
-        LB = fL + dB
-        ok = (fv + delta * dB < theta) & (fh + delta * dB < theta) & (LB < best)
+            return arrivals, False
+        fv = np.where(t.vertical[f_node], 0.0, f_r)
+        fh = np.where(t.vertical[f_node], f_r, 0.0)
+        dB = t.to_end[f_node]
+        arrive = f_L + dB
+        ok = (fv + delta * dB < theta) & (fh + delta * dB < theta)
         if ok.any():
-            pick = int(np.flatnonzero(ok)[np.argmin(LB[ok])])
-            best = float(LB[pick])
-            front.append((k, best, _rows(node, parent, frontier[pick]) + [end]))
-            if first_only:
-                return front, True
+            i = int(np.flatnonzero(ok)[np.argmin(arrive[ok])])
+            if arrive[i] < known(k):
+                rows = labels.rows(int(f_lab[i])) + [end]
+                arrivals.append((k, float(arrive[i]), rows))
+                if len(set(rows)) == len(rows):
+                    known.add(k, float(arrive[i]), rows)
+                if first_only:
+                    return arrivals, True
         if max_corrections is not None and k >= max_corrections:
-            return front, True
-        new_frontier: list[int] = []
-        for count, lab in enumerate(frontier):
-            if count % 256 == 255 and time.perf_counter() > deadline:
-                return front, False
-            if lab in alive_at:
-                store, slot = alive_at.pop(lab)
-                if store.alive[slot] < 0:
-                    continue
-            s = arcs.out(node[lab])
-            d = lengths[s]
-            Lp = Ls[lab] + d
-            vp = vs[lab] + delta * d
-            hp = hs[lab] + delta * d
-            ok = corr[s] & (vp <= arc_vlim[s]) & (hp <= arc_hlim[s])
-            if use_masks:
-                ok &= (arc_bit[s] & np.uint64(masks[lab])) == 0
-            keep = ok & (Lp + arc_lb[s] < best + BOUND_TOL)
-            stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(keep))
-            reset_v = arc_vreset[s]
-            for idx in np.flatnonzero(keep).tolist():
-                j = int(heads[s][idx])
-                L1 = float(Lp[idx])
-                v1 = 0.0 if reset_v[idx] else float(vp[idx])
-                h1 = float(hp[idx]) if reset_v[idx] else 0.0
-                m1 = masks[lab] | bit.get(j, 0)
-                store = stores[j]
-                c = store.count
-                if c:
-                    dom = (store.L[:c] <= L1) & (store.v[:c] <= v1) & (store.h[:c] <= h1)
-                    dom &= store.alive[:c] >= 0
-                    if use_masks:
-                        dom &= (store.mask[:c] & ~np.uint64(m1)) == 0
-                    if dom.any():
-                        stats.dominated += 1
-                        continue
-                    worse = (store.L[:c] >= L1) & (store.v[:c] >= v1) & (store.h[:c] >= h1)
-                    worse &= (store.layer[:c] == k + 1) & (store.alive[:c] >= 0)
-                    if use_masks:
-                        worse &= (np.uint64(m1) & ~store.mask[:c]) == 0
-                    if worse.any():
-                        stats.dominated += int(np.count_nonzero(worse))
-                        store.alive[:c][worse] = -1
-                new = len(node)
-                node.append(j)
-                parent.append(lab)
-                Ls.append(L1)
-                vs.append(v1)
-                hs.append(h1)
-                masks.append(m1)
-                alive_at[new] = (store, store.count)
-                store.add(L1, v1, h1, m1, k + 1, new)
-                new_frontier.append(new)
-                stats.labels += 1
-        frontier = new_frontier
+            return arrivals, True
+        parts = []
+        counts = indptr[f_node + 1] - indptr[f_node]
+        total = np.cumsum(counts)
+        cuts = np.searchsorted(total, np.arange(CHUNK_ARCS, int(total[-1]), CHUNK_ARCS)) + 1
+        bounds = np.unique(np.concatenate([[0], cuts, [f_node.size]]))
+        for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
+            if time.perf_counter() > deadline:
+                return arrivals, False
+            cnt = counts[a:b]
+            src = np.repeat(np.arange(a, b), cnt)
+            arc = np.arange(src.size) - np.repeat(np.cumsum(cnt) - cnt - indptr[f_node[a:b]], cnt)
+            d = lengths[arc]
+            Lp = f_L[src] + d
+            vp = fv[src] + delta * d
+            hp = fh[src] + delta * d
+            ok = t.correction[arc] & (vp <= t.vlim[arc]) & (hp <= t.hlim[arc])
+            if t.use_masks:
+                ok &= (t.head_bit[arc] & f_mask[src]) == 0
+            if prune:
+                q = k + 1 + t.head_needed[arc]
+                keep = ok & (Lp + t.head_lb[arc] < known(q) + BOUND_TOL)
+                if max_corrections is not None:
+                    keep &= q <= max_corrections
+                stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(keep))
+                ok = keep
+            idx = np.flatnonzero(ok)
+            arc, src = arc[idx], src[idx]
+            r = np.where(t.head_vertical[arc], hp[idx], vp[idx])
+            parts.append((heads[arc], f_mask[src] | t.head_bit[arc], Lp[idx], r, f_lab[src]))
+        if not parts:
+            break
+        c_node, c_mask, c_L, c_r, c_parent = (np.concatenate(col) for col in zip(*parts))
+        touched = np.zeros(instance.n, dtype=bool)
+        touched[c_node] = True
+        old = touched[kept["node"]]
+        merged = {
+            key: np.concatenate([kept[key][old], new])
+            for key, new in zip(("node", "mask", "L", "r"), (c_node, c_mask, c_L, c_r))
+        }
+        n_old = int(np.count_nonzero(old))
+        keep = _survivors(
+            merged["node"], merged["mask"], merged["L"], merged["r"], n_old, t.use_masks
+        )
+        stats.dominated += int(keep.size - np.count_nonzero(keep))
+        kept = {key: np.concatenate([kept[key][~old], merged[key][keep]]) for key in kept}
+        new = keep[n_old:]
+        f_node, f_mask, f_L, f_r = c_node[new], c_mask[new], c_L[new], c_r[new]
+        f_lab = labels.extend(f_node, c_parent[new])
+        stats.labels += int(f_node.size)
+        if beam is not None and f_node.size > beam:
+            pick = np.lexsort((f_L + t.lb[f_node], t.needed[f_node]))[:beam]
+            f_node, f_mask, f_L, f_r, f_lab = (a[pick] for a in (f_node, f_mask, f_L, f_r, f_lab))
         k += 1
-    return front, True
+    return arrivals, True
 
 
-def _rows(node: list[int], parent: list[int], lab: int) -> list[int]:
-    rows = []
-    while lab >= 0:
-        rows.append(node[lab])
-        lab = parent[lab]
-    return rows[::-1]
+def _pareto(points: Sequence[tuple[int, float, list[int]]]) -> list[tuple[int, float, list[int]]]:
+    """The points each strictly shorter than every point with fewer corrections."""
+    front: list[tuple[int, float, list[int]]] = []
+    for p in sorted(points, key=lambda p: (p[0], p[1])):
+        if not front or p[1] < front[-1][1]:
+            if front and front[-1][0] == p[0]:
+                continue
+            front.append(p)
+    return front
 
 
 def label_front(
@@ -247,6 +359,9 @@ def label_front(
     max_corrections: int | None = None,
     first_only: bool = False,
     time_limit: float | None = None,
+    upper_bounds: Sequence[Sequence[int]] = (),
+    prune: bool = True,
+    beam_width: int | None = BEAM_WIDTH,
 ) -> LabelFront:
     """Compute the exact Pareto front of Problem 1 by label-setting.
 
@@ -255,26 +370,75 @@ def label_front(
     instance
         The instance.
     max_corrections
-        Stop after this many corrections (the front is then complete up to it).
+        Only paths with at most this many corrections (the front is then complete up to it).
     first_only
-        Stop at the first front point: the fewest corrections, and the shortest path among
+        Only the first front point: the fewest corrections, and the shortest path among
         those (the lexicographic "min-corrections" answer).
     time_limit
         Wall-clock limit in seconds; front points found before it are still exact.
+    upper_bounds
+        Feasible paths (rows, A to B) known in advance, e.g. from a heuristic; each must pass
+        the checker. They prune the search and may appear in the front.
+    prune
+        Use the bounds of the module docstring (off: dominance only, for testing).
+    beam_width
+        Labels per layer of the upper-bound beam search run first; ``None`` skips it. Only
+        used with ``prune``.
 
     Returns
     -------
     LabelFront
         Points ``(corrections, length, rows)``; ``complete`` is False if the time limit hit.
+
+    Raises
+    ------
+    ValueError
+        If a path in ``upper_bounds`` fails the checker.
     """
     deadline = time.perf_counter() + (math.inf if time_limit is None else time_limit)
     stats = LabelStats()
+    known = _Known()
+    for rows in upper_bounds:
+        report = check(instance, instance.ids_of(list(rows)))
+        if not report.feasible:
+            raise ValueError(f"an upper-bound path is infeasible: {report.violations[0]}")
+        known.add(report.corrections, report.length, list(rows))
+    if prune and beam_width is not None:
+        began = time.perf_counter()
+        arrivals, _ = _search(
+            instance,
+            [],
+            known,
+            max_corrections=max_corrections,
+            prune=True,
+            beam=beam_width,
+            deadline=deadline,
+            stats=LabelStats(),
+        )
+        stats.beam_seconds = time.perf_counter() - began
+    stats.upper_bound_paths = len(known.points)
     critical: list[int] = []
     while True:
         stats.rounds += 1
-        front, complete = _relaxed_front(
-            instance, critical, max_corrections, first_only, deadline, stats
+        cap = max_corrections
+        fewest = known.min_corrections()
+        if first_only and fewest is not None:
+            # Nothing with more corrections than a known path can be the first front point.
+            cap = fewest if cap is None else min(cap, fewest)
+        arrivals, complete = _search(
+            instance,
+            critical,
+            known if prune else _Known(),
+            max_corrections=cap,
+            first_only=first_only,
+            prune=prune,
+            beam=None,
+            deadline=deadline,
+            stats=stats,
         )
+        front = _pareto(arrivals + (known.points if prune else []))
+        if first_only:
+            front = front[:1]
         repeated = sorted({r for _, _, rows in front for r in rows if rows.count(r) > 1})
         if not repeated:
             stats.critical = instance.ids_of(critical)

@@ -1,0 +1,104 @@
+"""Contest-like instances of any size, deterministic by seed.
+
+The contest's data set 1 covers 100 km x 100 km x 10 km with 611 correction points (half
+vertical, half horizontal, 148 of them unreliable), A on the west edge at mid-height and B on
+the east edge. :func:`generate` draws instances of the same kind over any area:
+
+- the number of correction points is ``round(density * x_km * y_km)``, exactly;
+- they are uniform over ``[0, x] x [0, y] x [0, 10 km]``;
+- exactly ``round(vertical_share * n)`` of them are vertical, the rest horizontal, and exactly
+  ``round(unreliable_share * n)`` are flagged unreliable, both chosen uniformly at random;
+- A is at ``(0, y / 2, 5 km)`` and B on the opposite edge, ``(x, y / 2 + u, z)`` with ``u``
+  uniform within a tenth of ``y`` and ``z`` uniform in ``[4 km, 6 km]``;
+- the parameters default to data set 1's.
+
+The same arguments give the same instance, bit for bit, on every machine (numpy's PCG64 stream
+is stable across platforms and versions for the calls used here).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .instance import Instance
+from .kinds import Kind
+from .parameters import DATASET_PARAMETERS, Parameters
+
+CONTEST_DENSITY = 611 / 10_000.0
+"""Correction points per km² in data set 1 (611 points over 100 km x 100 km)."""
+
+CONTEST_UNRELIABLE_SHARE = 148 / 611
+"""Share of unreliable correction points in data set 1."""
+
+HEIGHT = 10_000.0
+"""Height of the generated volume (m), as in the contest."""
+
+
+def generate(
+    area_km: float | tuple[float, float] = 100.0,
+    *,
+    seed: int = 0,
+    density: float = CONTEST_DENSITY,
+    vertical_share: float = 0.5,
+    unreliable_share: float = CONTEST_UNRELIABLE_SHARE,
+    params: Parameters | None = None,
+    name: str | None = None,
+) -> Instance:
+    """Draw a contest-like instance.
+
+    Parameters
+    ----------
+    area_km
+        Side of the square area (km), or its ``(x, y)`` extent; A and B lie on the two edges
+        ``x = 0`` and ``x = x_km``.
+    seed
+        Seed of the random stream; equal arguments give equal instances.
+    density
+        Correction points per km² (default: data set 1's, about 0.061).
+    vertical_share, unreliable_share
+        Shares of vertical and of unreliable points among the correction points, in [0, 1].
+    params
+        Error-model parameters (default: data set 1's).
+    name
+        Name of the instance (default ``gen-<x>x<y>km-s<seed>``).
+
+    Raises
+    ------
+    ValueError
+        If an argument is out of range; the message names it.
+    """
+    if isinstance(area_km, tuple):
+        x_km, y_km = (float(a) for a in area_km)
+    else:
+        x_km = y_km = float(area_km)
+    for label, value in (("area_km", x_km), ("area_km", y_km)):
+        if not math.isfinite(value) or value <= 0:
+            raise ValueError(f"{label} must be positive and finite, got {value!r}")
+    if not math.isfinite(density) or density < 0:
+        raise ValueError(f"density must be >= 0 and finite, got {density!r}")
+    shares = {"vertical_share": vertical_share, "unreliable_share": unreliable_share}
+    for label, share in shares.items():
+        if not 0.0 <= share <= 1.0:
+            raise ValueError(f"{label} must lie in [0, 1], got {share!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    params = DATASET_PARAMETERS["dataset1"] if params is None else params
+    n = int(round(density * x_km * y_km))
+    x, y = 1000.0 * x_km, 1000.0 * y_km
+    rng = np.random.default_rng(int(seed))
+    inner = rng.uniform(0.0, 1.0, size=(n, 3)) * np.array([x, y, HEIGHT])
+    n_vertical = int(round(vertical_share * n))
+    kinds = np.full(n, int(Kind.HORIZONTAL), dtype=np.int8)
+    kinds[rng.permutation(n)[:n_vertical]] = int(Kind.VERTICAL)
+    unreliable = np.zeros(n, dtype=bool)
+    unreliable[rng.permutation(n)[: int(round(unreliable_share * n))]] = True
+    end_y = y / 2 + rng.uniform(-0.1, 0.1) * y
+    end_z = rng.uniform(4000.0, 6000.0)
+    coords = np.vstack([[0.0, y / 2, 5000.0], inner, [x, end_y, end_z]])
+    all_kinds = np.concatenate([[int(Kind.START)], kinds, [int(Kind.END)]]).astype(np.int8)
+    flags = np.concatenate([[False], unreliable, [False]])
+    if name is None:
+        name = f"gen-{x_km:g}x{y_km:g}km-s{int(seed)}"
+    return Instance(np.arange(n + 2), coords, all_kinds, flags, params, name)
