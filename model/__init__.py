@@ -5,7 +5,8 @@ from .checker import CheckReport, Leg, check
 from .instance import Instance
 from .io import InstanceError, bundled_names, load, load_bundled, write_instance
 from .kinds import Kind
-from .parameters import DATASET_PARAMETERS, Parameters
+from .generator import generate
+from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
 
 __all__ = [
     "DATASET_PARAMETERS",
@@ -15,9 +16,11 @@ __all__ = [
     "InstanceError",
     "Kind",
     "Leg",
+    "ParameterError",
     "Parameters",
     "bundled_names",
     "check",
+    "generate",
     "leg_lengths",
     "load",
     "load_bundled",

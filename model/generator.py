@@ -24,7 +24,7 @@ import numpy as np
 
 from .instance import Instance
 from .kinds import Kind
-from .parameters import DATASET_PARAMETERS, Parameters
+from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
 
 CONTEST_DENSITY = 611 / 10_000.0
 """Correction points per km² in data set 1 (611 points over 100 km x 100 km)."""
@@ -66,24 +66,24 @@ def generate(
 
     Raises
     ------
-    ValueError
-        If an argument is out of range; the message names it.
+    ParameterError
+        If an argument is out of range; ``field`` names it.
     """
     if isinstance(area_km, tuple):
         x_km, y_km = (float(a) for a in area_km)
     else:
         x_km = y_km = float(area_km)
-    for label, value in (("area_km", x_km), ("area_km", y_km)):
+    for value in (x_km, y_km):
         if not math.isfinite(value) or value <= 0:
-            raise ValueError(f"{label} must be positive and finite, got {value!r}")
+            raise ParameterError("area_km", f"must be positive and finite, got {value!r}")
     if not math.isfinite(density) or density < 0:
-        raise ValueError(f"density must be >= 0 and finite, got {density!r}")
+        raise ParameterError("density", f"must be >= 0 and finite, got {density!r}")
     shares = {"vertical_share": vertical_share, "unreliable_share": unreliable_share}
     for label, share in shares.items():
         if not 0.0 <= share <= 1.0:
-            raise ValueError(f"{label} must lie in [0, 1], got {share!r}")
+            raise ParameterError(label, f"must lie in [0, 1], got {share!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+        raise ParameterError("seed", f"must be a non-negative integer, got {seed!r}")
     params = DATASET_PARAMETERS["dataset1"] if params is None else params
     n = int(round(density * x_km * y_km))
     x, y = 1000.0 * x_km, 1000.0 * y_km

@@ -6,8 +6,9 @@ import math
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from numpy.testing import assert_allclose
 
-from uavplan.model import Parameters, check
+from uavplan.model import Parameters, check, generate
 from uavplan.solvers import enumerate_paths, label_front, solve
 
 from conftest import E, H, S, V, make_instance, random_instance
@@ -150,3 +151,40 @@ def test_every_returned_path_is_feasible_and_the_front_is_consistent(seed, n, si
             k = len(rows) - 2
             best = min((p.length for p in front if p.corrections <= k), default=math.inf)
             assert length >= best - 1e-6
+
+
+SEEDED = Parameters(alpha1=25, alpha2=15, beta1=20, beta2=25, theta=30, delta=0.0025)
+
+
+@pytest.mark.parametrize("seed", range(50))
+def test_pruned_label_setting_equals_unpruned_and_the_milp(seed):
+    """With every bound and the beam on, label-setting gives the front it gives with pruning
+    off (dominance only) and the front of the MILP, on 50 seeded generated instances."""
+    inst = generate((12 + (seed % 5) * 4, 8), seed=seed, density=0.3, params=SEEDED)
+    pruned = label_front(inst)
+    plain = label_front(inst, prune=False)
+    milp = solve(inst, method="milp").front
+    assert pruned.complete and plain.complete
+    assert [k for k, _, _ in pruned.points] == [k for k, _, _ in plain.points]
+    assert [k for k, _, _ in pruned.points] == [p.corrections for p in milp]
+    lengths = [L for _, L, _ in pruned.points]
+    assert_allclose(lengths, [L for _, L, _ in plain.points], rtol=1e-12)
+    assert_allclose(lengths, [p.length for p in milp], rtol=1e-9)
+    for k, length, rows in pruned.points:
+        report = check(inst, inst.ids_of(rows))
+        assert report.feasible and report.corrections == k and report.length == length
+
+
+def test_pruning_and_upper_bounds_cut_work_without_changing_the_front(dataset1):
+    """The bounds drop labels, the beam supplies upper-bound paths, a caller's path is used,
+    and a path that fails the checker is refused."""
+    pruned, plain = label_front(dataset1), label_front(dataset1, prune=False)
+    assert [p[:2] for p in pruned.points] == [p[:2] for p in plain.points]
+    assert pruned.stats.bound_pruned > 0 and plain.stats.bound_pruned == 0
+    assert pruned.stats.labels < plain.stats.labels
+    assert pruned.stats.upper_bound_paths >= 1
+    best = plain.points[-1][2]
+    given = label_front(dataset1, upper_bounds=[best], beam_width=None)
+    assert [p[:2] for p in given.points] == [p[:2] for p in plain.points]
+    with pytest.raises(ValueError, match="infeasible"):
+        label_front(dataset1, upper_bounds=[[dataset1.start, dataset1.end]])

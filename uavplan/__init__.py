@@ -18,6 +18,7 @@ from .model import (
     Parameters,
     bundled_names,
     check,
+    generate,
     load,
     write_instance,
 )
@@ -37,6 +38,7 @@ __all__ = [
     "Status",
     "bundled_names",
     "check",
+    "generate",
     "load",
     "solve",
     "write_instance",

@@ -1,4 +1,4 @@
-"""The ``uavplan`` command line: ``solve``, ``check`` and ``convert``.
+"""The ``uavplan`` command line: ``solve``, ``check``, ``convert``, ``generate`` and ``bench``.
 
 Exit codes: 0 success (``check``: feasible); 1 no path (``solve``: infeasible, or none found
 within the time limit) or an infeasible path (``check``); 2 bad input or usage (one line on
@@ -19,10 +19,14 @@ from .model import (
     DATASET_PARAMETERS,
     Instance,
     InstanceError,
+    ParameterError,
+    Parameters,
     check,
+    generate,
     load,
     write_instance,
 )
+from .model.generator import CONTEST_DENSITY, CONTEST_UNRELIABLE_SHARE
 from .model.io import REQUIRED_PARAMETERS
 from .solvers import (
     METHODS,
@@ -88,6 +92,38 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("convert", help="write an instance in the project's own CSV format")
     _add_instance_args(v)
     v.add_argument("-o", "--output", required=True, metavar="FILE.csv")
+
+    g = sub.add_parser("generate", help="write a contest-like random instance")
+    g.add_argument(
+        "--area-km",
+        type=float,
+        nargs="+",
+        default=[100.0],
+        metavar="KM",
+        help="side of the square area, or its x and y extent (default: 100)",
+    )
+    g.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
+    g.add_argument(
+        "--density",
+        type=float,
+        default=CONTEST_DENSITY,
+        metavar="PER_KM2",
+        help=f"correction points per km² (default: data set 1's, {CONTEST_DENSITY:.4f})",
+    )
+    g.add_argument("--vertical-share", type=float, default=0.5, metavar="F")
+    g.add_argument(
+        "--unreliable-share", type=float, default=CONTEST_UNRELIABLE_SHARE, metavar="F"
+    )
+    g.add_argument(
+        "--params",
+        choices=sorted(DATASET_PARAMETERS),
+        default="dataset1",
+        help="parameter set (default: dataset1)",
+    )
+    for name in REQUIRED_PARAMETERS:
+        g.add_argument(f"--{name}", type=float, metavar="X", help=argparse.SUPPRESS)
+    g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>)")
+    g.add_argument("-o", "--output", required=True, metavar="FILE.csv")
     return parser
 
 
@@ -190,11 +226,37 @@ def _convert(args: argparse.Namespace) -> int:
     return 0
 
 
+def _generate(args: argparse.Namespace) -> int:
+    _writable(args.output, ".csv")
+    if len(args.area_km) > 2:
+        raise UsageError("--area-km: give one side, or the x and y extent")
+    area = args.area_km[0] if len(args.area_km) == 1 else (args.area_km[0], args.area_km[1])
+    base = DATASET_PARAMETERS[args.params].as_dict()
+    base.update({k: getattr(args, k) for k in REQUIRED_PARAMETERS if getattr(args, k) is not None})
+    try:
+        params = Parameters(**base)
+        instance = generate(
+            area,
+            seed=args.seed,
+            density=args.density,
+            vertical_share=args.vertical_share,
+            unreliable_share=args.unreliable_share,
+            params=params,
+            name=args.name,
+        )
+    except ParameterError as exc:
+        raise UsageError(f"--{exc.field.replace('_', '-')}: {exc.reason}") from None
+    write_instance(instance, args.output)
+    print(f"{instance!r} written to {args.output}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit code."""
     try:
         args = build_parser().parse_args(argv)
-        return {"solve": _solve, "check": _check, "convert": _convert}[args.command](args)
+        commands = {"solve": _solve, "check": _check, "convert": _convert, "generate": _generate}
+        return commands[args.command](args)
     except (UsageError, InstanceError) as exc:
         print(f"uavplan: error: {exc}", file=sys.stderr)
         return 2

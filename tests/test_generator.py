@@ -1,0 +1,120 @@
+"""Tests of the instance generator: determinism, density, area, shares, placement of A and B."""
+
+import numpy as np
+import pytest
+
+from uavplan.cli import main
+from uavplan.model import DATASET_PARAMETERS, Kind, ParameterError, Parameters, generate, load
+from uavplan.model.generator import CONTEST_DENSITY, HEIGHT
+
+
+def test_same_seed_same_instance_other_seed_other_instance():
+    """Equal arguments give bit-identical instances; another seed gives another one."""
+    a, b, c = generate(60, seed=3), generate(60, seed=3), generate(60, seed=4)
+    for name in ("ids", "coords", "kinds", "unreliable"):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+    assert a.params == b.params and a.name == b.name
+    assert not np.array_equal(a.coords, c.coords)
+
+
+@pytest.mark.parametrize(
+    ("area", "density", "vertical", "unreliable"),
+    [(100, CONTEST_DENSITY, 0.5, 0.25), ((250, 40), 0.02, 0.3, 0.0), ((10, 70), 0.5, 1.0, 1.0)],
+)
+def test_density_area_and_shares_are_honoured(area, density, vertical, unreliable):
+    """Point count, extent, kind and unreliable shares, and A/B placement are as asked."""
+    inst = generate(
+        area, seed=11, density=density, vertical_share=vertical, unreliable_share=unreliable
+    )
+    x_km, y_km = (area, area) if np.isscalar(area) else area
+    n = round(density * x_km * y_km)
+    inner = (inst.kinds == Kind.VERTICAL) | (inst.kinds == Kind.HORIZONTAL)
+    assert inst.n == n + 2 and inner.sum() == n
+    xyz = inst.coords[inner]
+    assert (xyz >= 0).all() and (xyz <= [1000 * x_km, 1000 * y_km, HEIGHT]).all()
+    assert (inst.kinds == Kind.VERTICAL).sum() == round(vertical * n)
+    assert inst.unreliable.sum() == round(unreliable * n) and not inst.unreliable[~inner].any()
+    a, b = inst.coords[inst.start], inst.coords[inst.end]
+    assert a[0] == 0 and b[0] == 1000 * x_km
+    assert abs(b[1] - 500 * y_km) <= 100 * y_km
+
+
+def test_contest_defaults_match_data_set_1():
+    """The defaults reproduce data set 1's size, parameters and shares."""
+    inst, ref = generate(seed=1), load("dataset1")
+    assert inst.n == ref.n and inst.params == ref.params
+    assert inst.unreliable.sum() == ref.unreliable.sum()
+    assert (
+        abs(int((inst.kinds == Kind.VERTICAL).sum()) - int((ref.kinds == Kind.VERTICAL).sum())) <= 1
+    )
+
+
+@pytest.mark.parametrize(
+    ("kw", "field"),
+    [
+        (dict(area_km=0), "area_km"),
+        (dict(area_km=(5, float("nan"))), "area_km"),
+        (dict(density=-1), "density"),
+        (dict(vertical_share=1.5), "vertical_share"),
+        (dict(unreliable_share=-0.1), "unreliable_share"),
+        (dict(seed=-1), "seed"),
+    ],
+)
+def test_bad_arguments_name_the_field(kw, field):
+    """An out-of-range argument raises ParameterError naming it."""
+    with pytest.raises(ParameterError) as info:
+        generate(**kw)
+    assert info.value.field == field
+
+
+def test_cli_generate_writes_the_same_instance(tmp_path, capsys):
+    """`uavplan generate` writes the project's format, which reads back to generate()'s."""
+    out = tmp_path / "g.csv"
+    assert (
+        main(
+            [
+                "generate",
+                "--area-km",
+                "30",
+                "20",
+                "--seed",
+                "5",
+                "--params",
+                "dataset2",
+                "-o",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    got = load(out)
+    want = generate((30, 20), seed=5, params=DATASET_PARAMETERS["dataset2"])
+    np.testing.assert_array_equal(got.coords, want.coords)
+    np.testing.assert_array_equal(got.kinds, want.kinds)
+    np.testing.assert_array_equal(got.unreliable, want.unreliable)
+    assert got.params == want.params and got.name == want.name
+
+
+@pytest.mark.parametrize(
+    ("args", "flag"),
+    [
+        (["--area-km", "-3"], "--area-km"),
+        (["--area-km", "1", "2", "3"], "--area-km"),
+        (["--density", "-1"], "--density"),
+        (["--alpha1", "0"], "--alpha1"),
+        (["--seed", "-4"], "--seed"),
+    ],
+)
+def test_cli_generate_bad_input_exits_2_and_writes_nothing(tmp_path, capsys, args, flag):
+    """Bad generator input gives one line naming the flag, exit code 2, and no file."""
+    out = tmp_path / "g.csv"
+    assert main(["generate", *args, "-o", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and flag in err
+    assert not out.exists()
+
+
+def test_parameters_pass_through():
+    """Custom parameters are stored on the instance."""
+    p = Parameters(alpha1=5, alpha2=5, beta1=5, beta2=5, theta=5, delta=0.01)
+    assert generate(20, params=p).params == p
