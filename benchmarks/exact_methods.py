@@ -1,7 +1,10 @@
-"""Runtime of the exact Problem 1 methods on the bundled data sets, measured in one run.
+"""Data set fronts: label-setting against the big-M MILP on HiGHS, measured in one run.
 
-Each method computes the whole Pareto front; label-setting is repeated (``--repeat``) and its
-median kept, the MILP runs once. Every front is checked against the other method's.
+Claim: the exact Pareto front of data set 1 by label-setting is at least 300 times faster than
+by the big-M MILP on HiGHS. Each method runs in a fresh process and computes the whole Problem 1
+front from the loaded instance (candidate arcs and bounds included); label-setting is repeated
+``--repeat`` times in its process and the median kept, the MILP runs once. Every front is
+checked against the other method's.
 
     .venv/bin/python benchmarks/exact_methods.py [--repeat 5] [--csv FILE]
 """
@@ -9,69 +12,68 @@ median kept, the MILP runs once. Every front is checked against the other method
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import statistics
 import time
-from importlib.metadata import version
+from typing import Any
 
 import pandas as pd
+from common import baseline_mib, in_fresh_process, report
 
-import uavplan
-from uavplan.solvers import same_length
+TARGET = 300.0
 
 
-def timed(instance: uavplan.Instance, method: str) -> tuple[float, uavplan.Result]:
-    began = time.perf_counter()
-    result = uavplan.solve(instance, method=method)
-    return time.perf_counter() - began, result
+def front_job(name: str, method: str, repeat: int) -> dict[str, Any]:
+    import uavplan
+
+    times, result = [], None
+    for _ in range(repeat):
+        inst = uavplan.load(name)  # a fresh instance: arcs and bounds are rebuilt every time
+        began = time.perf_counter()
+        result = uavplan.solve(inst, method=method)
+        times.append(time.perf_counter() - began)
+    assert result is not None
+    return {
+        "runtime_s": statistics.median(times),
+        "front": [(p.corrections, p.length) for p in result.front],
+        "solves": len(result.stats.get("solves", [])),
+    }
 
 
 def main() -> None:
+    import uavplan
+    from uavplan.solvers import same_length
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5, help="label-setting repetitions")
     parser.add_argument("--csv", help="also write the table to this CSV file")
     parser.add_argument("--instances", nargs="+", default=uavplan.bundled_names())
     args = parser.parse_args()
+    base = baseline_mib()
     rows = []
     for name in args.instances:
-        # Loading builds the candidate arcs and the backward bound, shared by both methods;
-        # a fresh instance per run keeps every run alike.
-        label_times = []
-        for _ in range(args.repeat):
-            t, label = timed(uavplan.load(name), "label")
-            label_times.append(t)
-        t_milp, milp = timed(uavplan.load(name), "milp")
-        fa = [(p.corrections, p.length) for p in label.front]
-        fb = [(p.corrections, p.length) for p in milp.front]
+        label = in_fresh_process(front_job, name, "label", args.repeat)
+        milp = in_fresh_process(front_job, name, "milp", 1)
+        fa, fb = label["front"], milp["front"]
         agree = len(fa) == len(fb) and all(
             ka == kb and same_length(la, lb) for (ka, la), (kb, lb) in zip(fa, fb)
         )
-        t_label = statistics.median(label_times)
-        front = ", ".join(f"{k}: {L:.3f}" for k, L in fa)
+        ratio = milp["runtime_s"] / label["runtime_s"]
         rows.append(
             {
                 "instance": name,
-                "front (corrections: m)": front,
+                "front (corrections: m)": ", ".join(f"{k}: {L:.3f}" for k, L in fa),
                 "agree": agree,
-                "label_s": t_label,
-                "milp_s": t_milp,
-                "milp/label": t_milp / t_label,
-                "milp_solves": len(milp.stats["solves"]),
+                "label_s": label["runtime_s"],
+                "milp_s": milp["runtime_s"],
+                "milp/label": ratio,
+                "milp_solves": milp["solves"],
+                "label_peak_MiB": label["peak_mib"],
+                "milp_peak_MiB": milp["peak_mib"],
+                f">= {TARGET:g}x": ratio >= TARGET,
             }
         )
-    table = pd.DataFrame(rows)
-    print(
-        f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.platform()}, "
-        f"Python {platform.python_version()}"
-    )
-    print(
-        "versions: "
-        + ", ".join(f"{p} {version(p)}" for p in ("uavplan", "highspy", "numpy", "scipy", "pandas"))
-    )
-    print(table.to_string(index=False, float_format=lambda x: f"{x:.3f}"))
-    if args.csv:
-        table.to_csv(args.csv, index=False)
+    print(f"baseline (interpreter + imports): {base:.0f} MiB")
+    report(pd.DataFrame(rows), args.csv)
 
 
 if __name__ == "__main__":

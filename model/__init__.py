@@ -2,10 +2,10 @@
 
 from .arcs import CandidateArcs, leg_lengths, reachability_issue
 from .checker import CheckReport, Leg, check
+from .generator import generate
 from .instance import Instance
 from .io import InstanceError, bundled_names, load, load_bundled, write_instance
 from .kinds import Kind
-from .generator import generate
 from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
 
 __all__ = [

@@ -79,7 +79,8 @@ class CandidateArcs:
             near_end = near_end[near_end != end]
             tails = np.concatenate([tails, near_end])
             heads = np.concatenate([heads, np.full(near_end.size, end, dtype=np.int64)])
-        pair = np.unique(tails.astype(np.int64) * n + heads.astype(np.int64))
+        pair = np.sort(tails.astype(np.int64) * n + heads.astype(np.int64))
+        pair = pair[np.concatenate([[True], pair[1:] != pair[:-1]])]  # np.unique, but faster
         tails, heads = pair // n, pair % n
         keep = (heads != instance.start) & (tails != end)
         tails, heads = tails[keep], heads[keep]

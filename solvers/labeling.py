@@ -208,6 +208,18 @@ class _Arcs:
         self.use_masks = bool(critical)
 
 
+def _ranks(values: np.ndarray) -> np.ndarray:
+    """Dense ranks (0, 1, ...) of ``values``: equal values share a rank, order is kept."""
+    order = np.argsort(values, kind="stable")
+    ordered = values[order]
+    step = np.empty(values.size, dtype=np.int64)
+    step[:1] = 0
+    step[1:] = ordered[1:] != ordered[:-1]
+    rank = np.empty(values.size, dtype=np.int64)
+    rank[order] = np.cumsum(step)
+    return rank
+
+
 def _survivors(
     node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, n_old: int, masks: bool
 ) -> np.ndarray:
@@ -222,7 +234,7 @@ def _survivors(
         s_mask = mask[order]
         first[1:] |= s_mask[1:] != s_mask[:-1]
     group = np.cumsum(first) - 1
-    rank = np.unique(r[order], return_inverse=True)[1].astype(np.int64).ravel()
+    rank = _ranks(r[order])
     # Offsetting each group below the previous one lets one running minimum serve all groups.
     key = rank - group * (int(rank.max(initial=0)) + 2)
     running = np.minimum.accumulate(key)

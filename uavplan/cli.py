@@ -111,9 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
         help=f"correction points per km² (default: data set 1's, {CONTEST_DENSITY:.4f})",
     )
     g.add_argument("--vertical-share", type=float, default=0.5, metavar="F")
-    g.add_argument(
-        "--unreliable-share", type=float, default=CONTEST_UNRELIABLE_SHARE, metavar="F"
-    )
+    g.add_argument("--unreliable-share", type=float, default=CONTEST_UNRELIABLE_SHARE, metavar="F")
     g.add_argument(
         "--params",
         choices=sorted(DATASET_PARAMETERS),
@@ -124,6 +122,21 @@ def build_parser() -> argparse.ArgumentParser:
         g.add_argument(f"--{name}", type=float, metavar="X", help=argparse.SUPPRESS)
     g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>)")
     g.add_argument("-o", "--output", required=True, metavar="FILE.csv")
+
+    b = sub.add_parser("bench", help="run a campaign: instances x methods x seeds, one table")
+    b.add_argument("grid", metavar="GRID.toml", help="the campaign's grid (see uavplan.campaign)")
+    b.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        help="results table, .csv or .parquet; runs already in it are skipped "
+        "(default: GRID-results.csv beside the grid)",
+    )
+    b.add_argument(
+        "--workers", type=int, metavar="N", help="local worker processes (default: cores)"
+    )
+    b.add_argument("--scheduler", metavar="ADDRESS", help="run on this Dask distributed scheduler")
+    b.add_argument("--quiet", action="store_true", help="no progress bar")
     return parser
 
 
@@ -251,11 +264,36 @@ def _generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from .campaign import GridError, read_grid, run_campaign
+
+    if args.workers is not None and args.workers < 1:
+        raise UsageError("--workers: must be at least 1")
+    grid = Path(args.grid)
+    output = args.output or str(grid.with_name(grid.stem + "-results.csv"))
+    try:
+        runs = read_grid(grid)
+        table = run_campaign(
+            runs, output, workers=args.workers, scheduler=args.scheduler, progress=not args.quiet
+        )
+    except GridError as exc:
+        raise UsageError(str(exc)) from None
+    runs_done = table.drop_duplicates(["instance", "method", "seed"]).shape[0]
+    print(f"{runs_done} runs, {len(table)} rows written to {output}")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; return the exit code."""
     try:
         args = build_parser().parse_args(argv)
-        commands = {"solve": _solve, "check": _check, "convert": _convert, "generate": _generate}
+        commands = {
+            "solve": _solve,
+            "check": _check,
+            "convert": _convert,
+            "generate": _generate,
+            "bench": _bench,
+        }
         return commands[args.command](args)
     except (UsageError, InstanceError) as exc:
         print(f"uavplan: error: {exc}", file=sys.stderr)

@@ -1,0 +1,91 @@
+"""What every benchmark shares: a fresh process per measurement, the machine, the table.
+
+Each measurement runs in a new interpreter (``multiprocessing`` "spawn"), so its peak resident
+memory (``ru_maxrss``) is its own and every run starts cold alike. The child reports its
+runtime for the work only (imports excluded) and its peak; ``baseline_mib`` is the peak of a
+child that only imports the package, so the difference is what the work itself needs.
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import platform
+import resource
+import sys
+import time
+from collections.abc import Callable
+from importlib.metadata import version
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+PACKAGES = ("uavplan", "highspy", "numpy", "scipy", "pandas")
+
+
+def _peak_mib() -> float:
+    kib = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    return kib / 1024 if sys.platform != "darwin" else kib / 2**20
+
+
+def _child(job: Callable[..., dict[str, Any]], args: tuple, queue: Any) -> None:
+    try:
+        began = time.perf_counter()
+        out = job(*args)
+        out.setdefault("runtime_s", time.perf_counter() - began)
+        out["peak_mib"] = _peak_mib()
+        queue.put(out)
+    except BaseException as exc:  # reported to the parent, which raises
+        queue.put({"error": f"{type(exc).__name__}: {exc}"})
+
+
+def _nothing() -> dict[str, Any]:
+    import uavplan  # noqa: F401  (the imports are the measurement)
+
+    return {}
+
+
+def in_fresh_process(job: Callable[..., dict[str, Any]], *args: Any) -> dict[str, Any]:
+    """Run ``job(*args)`` in a new interpreter; return its dict plus runtime and peak memory."""
+    ctx = mp.get_context("spawn")
+    queue = ctx.Queue()
+    proc = ctx.Process(target=_child, args=(job, args, queue))
+    proc.start()
+    out = queue.get()
+    proc.join()
+    if "error" in out:
+        raise RuntimeError(f"benchmark job failed: {out['error']}")
+    return out
+
+
+def baseline_mib() -> float:
+    """Peak memory (MiB) of a fresh interpreter that only imports uavplan."""
+    return float(in_fresh_process(_nothing)["peak_mib"])
+
+
+def growth_exponent(sizes: list[float], runtimes: list[float]) -> float:
+    """Least-squares slope of log(runtime) against log(size): runtime ~ size ** slope."""
+    if len(sizes) < 2:
+        return float("nan")
+    slope, _ = np.polyfit(np.log(sizes), np.log(runtimes), 1)
+    return float(slope)
+
+
+def header() -> str:
+    """The machine and the library versions, as printed above every table."""
+    cores = os.cpu_count()
+    machine = (
+        f"machine: {platform.machine()}, {cores} cores, {platform.platform()}, "
+        f"Python {platform.python_version()}"
+    )
+    versions = "versions: " + ", ".join(f"{p} {version(p)}" for p in PACKAGES)
+    return machine + "\n" + versions
+
+
+def report(table: pd.DataFrame, csv: str | None, floats: str = "{:.3f}") -> None:
+    """Print the header and the table; also write it to ``csv`` if given."""
+    print(header())
+    print(table.to_string(index=False, float_format=lambda x: floats.format(x)))
+    if csv:
+        table.to_csv(csv, index=False)
