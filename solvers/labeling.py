@@ -208,6 +208,36 @@ class _Arcs:
         self.use_masks = bool(critical)
 
 
+class _Corners:
+    """Per point, two labels ever kept there: least ``(L, r)`` and least ``(r, L)``.
+
+    Any label they dominate is dominated by a kept label (the corner itself, or the label that
+    dominated it since, by transitivity), so testing a candidate against the two corners is a
+    safe first pass before the exact merge. Only valid without critical masks.
+    """
+
+    def __init__(self, n: int) -> None:
+        self.L1, self.r1 = np.full(n, np.inf), np.full(n, np.inf)
+        self.r2, self.L2 = np.full(n, np.inf), np.full(n, np.inf)
+
+    def update(self, node: np.ndarray, L: np.ndarray, r: np.ndarray) -> None:
+        _lexmin(self.L1, self.r1, node, L, r)
+        _lexmin(self.r2, self.L2, node, r, L)
+
+
+def _lexmin(a: np.ndarray, b: np.ndarray, node: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
+    """Lower ``(a, b)[j]`` to the lexicographic minimum of it and every ``(x, y)`` at ``j``."""
+    best = np.full(a.size, np.inf)
+    np.minimum.at(best, node, x)
+    at = x == best[node]
+    second = np.full(a.size, np.inf)
+    np.minimum.at(second, node[at], y[at])
+    lower = best < a
+    tie = best == a
+    a[lower], b[lower] = best[lower], second[lower]
+    b[tie] = np.minimum(b[tie], second[tie])
+
+
 def _ranks(values: np.ndarray) -> np.ndarray:
     """Dense ranks (0, 1, ...) of ``values``: equal values share a rank, order is kept."""
     order = np.argsort(values, kind="stable")
@@ -276,6 +306,7 @@ def _search(
         "L": np.empty(0),
         "r": np.empty(0),
     }
+    corners = _Corners(instance.n)
     arrivals: list[tuple[int, float, list[int]]] = []
     k = 0
     while f_node.size:
@@ -326,6 +357,14 @@ def _search(
             idx = np.flatnonzero(ok)
             arc, src = arc[idx], src[idx]
             r = np.where(t.head_vertical[arc], hp[idx], vp[idx])
+            if not t.use_masks:
+                # Cheap first pass: drop what a point's corner labels already dominate.
+                j, Lj = heads[arc], Lp[idx]
+                free = ((Lj < corners.L1[j]) | (r < corners.r1[j])) & (
+                    (Lj < corners.L2[j]) | (r < corners.r2[j])
+                )
+                stats.dominated += int(free.size - np.count_nonzero(free))
+                idx, arc, src, r = idx[free], arc[free], src[free], r[free]
             parts.append((heads[arc], f_mask[src] | t.head_bit[arc], Lp[idx], r, f_lab[src]))
         if not parts:
             break
@@ -347,6 +386,7 @@ def _search(
         f_node, f_mask, f_L, f_r = c_node[new], c_mask[new], c_L[new], c_r[new]
         f_lab = labels.extend(f_node, c_parent[new])
         stats.labels += int(f_node.size)
+        corners.update(f_node, f_L, f_r)
         if beam is not None and f_node.size > beam:
             pick = np.lexsort((f_L + t.lb[f_node], t.needed[f_node]))[:beam]
             f_node, f_mask, f_L, f_r, f_lab = (a[pick] for a in (f_node, f_mask, f_L, f_r, f_lab))
