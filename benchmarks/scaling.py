@@ -4,10 +4,14 @@ For each side length (contest density, data set 1 parameters, one seed) label-se
 the whole Problem 1 front in a fresh process: runtime (candidate arcs, bounds, search, checker)
 and peak memory. The big-M MILP on HiGHS gets the same instances with a time limit per front
 (``--milp-limit``, default 600 s); once a size does not finish within it, larger sizes are not
-attempted. Growth exponents are least-squares slopes of log runtime against log points.
-Where the MILP finishes, its front must equal label-setting's.
+attempted. Where the MILP finishes, its front must equal label-setting's.
 
-    .venv/bin/python benchmarks/scaling.py [--areas 100 200 400 700 1000] [--seed 7]
+Growth exponents are least-squares slopes of log runtime against log points: for
+label-setting over the sizes of at least 100 km (the smaller ones mostly time start-up), for
+the MILP over every size it finished (the 25 km and 50 km sizes are there so that it finishes
+more than one).
+
+    .venv/bin/python benchmarks/scaling.py [--areas 25 50 100 200 400 700 1000] [--seed 7]
         [--milp-limit 600] [--csv FILE]
 """
 
@@ -43,7 +47,9 @@ def main() -> None:
     from uavplan.solvers import same_length
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--areas", type=float, nargs="+", default=[100, 200, 400, 700, 1000])
+    parser.add_argument(
+        "--areas", type=float, nargs="+", default=[25, 50, 100, 200, 400, 700, 1000]
+    )
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--milp-limit", type=float, default=600.0, metavar="S")
     parser.add_argument("--csv", help="also write the table to this CSV file")
@@ -81,12 +87,14 @@ def main() -> None:
         rows.append(row)
     table = pd.DataFrame(rows)
     done = table[table["milp_status"] == "optimal"]
+    large = table[table["area_km"] >= 100]
     print(f"baseline (interpreter + imports): {base:.0f} MiB")
     print(f"MILP time limit per front: {args.milp_limit:g} s")
     report(table, args.csv)
     print(
         "growth exponent (runtime ~ points^b): label-setting "
-        f"b = {growth_exponent(list(table['points']), list(table['label_s'])):.2f}; "
+        f"b = {growth_exponent(list(large['points']), list(large['label_s'])):.2f} "
+        f"(over {len(large)} sizes of at least 100 km); "
         f"MILP b = {growth_exponent(list(done['points']), list(done['milp_s'])):.2f} "
         f"(over {len(done)} size(s) that finished)"
     )

@@ -80,7 +80,9 @@ class CandidateArcs:
             tails = np.concatenate([tails, near_end])
             heads = np.concatenate([heads, np.full(near_end.size, end, dtype=np.int64)])
         pair = np.sort(tails.astype(np.int64) * n + heads.astype(np.int64))
-        pair = pair[np.concatenate([[True], pair[1:] != pair[:-1]])]  # np.unique, but faster
+        first = np.ones(pair.size, dtype=bool)  # np.unique, which is slower here
+        first[1:] = pair[1:] != pair[:-1]
+        pair = pair[first]
         tails, heads = pair // n, pair % n
         keep = (heads != instance.start) & (tails != end)
         tails, heads = tails[keep], heads[keep]

@@ -110,6 +110,8 @@ def _label(instance: Instance, objective: str, time_limit: float | None, began: 
         "bound_pruned": raw.stats.bound_pruned,
         "layers": raw.stats.layers,
         "dssr_rounds": raw.stats.rounds,
+        "upper_bound_paths": raw.stats.upper_bound_paths,
+        "beam_seconds": raw.stats.beam_seconds,
         "critical_points": raw.stats.critical,
         "candidate_arcs": instance.arcs.count,
     }

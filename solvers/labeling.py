@@ -33,7 +33,11 @@ Dominance (safe)
     so the labels kept so far (all layers) and the new layer's candidates are merged per point:
     sorted by ``(point, mask, L, r, old first)``, an entry survives iff its ``r`` is strictly
     below every ``r`` before it in its group -- an exact two-dimensional Pareto filter (ranks
-    of ``r`` are compared as integers; no tolerance enters).
+    of ``r`` are compared as integers; no tolerance enters). Before the merge, candidates are
+    tested against two *corner* labels per point (least ``(L, r)`` and least ``(r, L)`` ever
+    kept there), which removes most dominated candidates without sorting; this is safe
+    because whatever a corner dominates, a kept label dominates (the corner, or by
+    transitivity the label that dominated it since).
 
 Bounds (safe)
     ``lb(m)`` is the shortest length from ``m`` to B over candidate arcs ignoring errors (a
@@ -75,6 +79,13 @@ Elementarity (decremental state-space relaxation)
     join C and the relaxation is solved again. C only grows, so this terminates; C starts empty.
     Elementary arrivals of a round are feasible and become upper-bound paths of the next.
 
+Speed
+    The work is in numpy's C loops over whole arrays: on a 1000 km x 1000 km instance (61 102
+    points, 3.4 million arcs, 107 layers) the whole search makes about 40 000 Python-level
+    function calls. Compiling the extension step with numba (``benchmarks/numba_kernel.py``
+    swaps it for a numba loop computing the same candidates) made the whole search 1.03-1.05
+    times faster, so numba is not a dependency.
+
 The :func:`enumerate_paths` generator lists every elementary feasible path up to a length bound,
 for methods (Problem 2) that must evaluate all candidates under another length model.
 """
@@ -85,6 +96,7 @@ import math
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -276,6 +288,70 @@ def _survivors(
     return keep
 
 
+class _Layer(NamedTuple):
+    """The labels of one layer: point, length, errors after the correction, mask, number."""
+
+    node: np.ndarray
+    L: np.ndarray
+    v: np.ndarray
+    h: np.ndarray
+    mask: np.ndarray
+    label: np.ndarray
+
+
+class _Bound(NamedTuple):
+    """What bound pruning needs for labels of layer ``k``: ``U`` and the corrections cap."""
+
+    k: int
+    known: _Known
+    max_corrections: int | None
+
+
+def _extend(
+    instance: Instance,
+    t: _Arcs,
+    layer: _Layer,
+    a: int,
+    b: int,
+    bound: _Bound | None,
+    corners: _Corners,
+    stats: LabelStats,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Extend labels ``a .. b - 1`` of ``layer`` along all their arcs; return the candidates
+    ``(point, mask, L, r, parent)`` that meet the limits, the bounds and the corner test."""
+    indptr, heads, lengths = instance.arcs.indptr, instance.arcs.heads, instance.arcs.lengths
+    delta = instance.params.delta
+    cnt = indptr[layer.node[a:b] + 1] - indptr[layer.node[a:b]]
+    src = np.repeat(np.arange(a, b), cnt)
+    arc = np.arange(src.size) - np.repeat(np.cumsum(cnt) - cnt - indptr[layer.node[a:b]], cnt)
+    d = lengths[arc]
+    Lp = layer.L[src] + d
+    vp = layer.v[src] + delta * d
+    hp = layer.h[src] + delta * d
+    ok = t.correction[arc] & (vp <= t.vlim[arc]) & (hp <= t.hlim[arc])
+    if t.use_masks:
+        ok &= (t.head_bit[arc] & layer.mask[src]) == 0
+    if bound is not None:
+        q = bound.k + t.head_needed[arc]
+        keep = ok & (Lp + t.head_lb[arc] < bound.known(q) + BOUND_TOL)
+        if bound.max_corrections is not None:
+            keep &= q <= bound.max_corrections
+        stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(keep))
+        ok = keep
+    idx = np.flatnonzero(ok)
+    arc, src = arc[idx], src[idx]
+    r = np.where(t.head_vertical[arc], hp[idx], vp[idx])
+    if not t.use_masks:
+        # Cheap first pass: drop what a point's corner labels already dominate.
+        j, Lj = heads[arc], Lp[idx]
+        free = ((Lj < corners.L1[j]) | (r < corners.r1[j])) & (
+            (Lj < corners.L2[j]) | (r < corners.r2[j])
+        )
+        stats.dominated += int(free.size - np.count_nonzero(free))
+        idx, arc, src, r = idx[free], arc[free], src[free], r[free]
+    return heads[arc], layer.mask[src] | t.head_bit[arc], Lp[idx], r, layer.label[src]
+
+
 def _search(
     instance: Instance,
     critical: list[int],
@@ -295,7 +371,7 @@ def _search(
     """
     end, delta, theta = instance.end, instance.params.delta, instance.params.theta
     t = _Arcs(instance, critical)
-    indptr, heads, lengths = instance.arcs.indptr, instance.arcs.heads, instance.arcs.lengths
+    indptr = instance.arcs.indptr
     labels = _Labels()
     f_lab = labels.extend(np.array([instance.start]), np.array([-1]))
     f_node = np.array([instance.start], dtype=np.int64)
@@ -334,38 +410,12 @@ def _search(
         total = np.cumsum(counts)
         cuts = np.searchsorted(total, np.arange(CHUNK_ARCS, int(total[-1]), CHUNK_ARCS)) + 1
         bounds = np.unique(np.concatenate([[0], cuts, [f_node.size]]))
+        layer = _Layer(f_node, f_L, fv, fh, f_mask, f_lab)
         for a, b in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
             if time.perf_counter() > deadline:
                 return arrivals, False
-            cnt = counts[a:b]
-            src = np.repeat(np.arange(a, b), cnt)
-            arc = np.arange(src.size) - np.repeat(np.cumsum(cnt) - cnt - indptr[f_node[a:b]], cnt)
-            d = lengths[arc]
-            Lp = f_L[src] + d
-            vp = fv[src] + delta * d
-            hp = fh[src] + delta * d
-            ok = t.correction[arc] & (vp <= t.vlim[arc]) & (hp <= t.hlim[arc])
-            if t.use_masks:
-                ok &= (t.head_bit[arc] & f_mask[src]) == 0
-            if prune:
-                q = k + 1 + t.head_needed[arc]
-                keep = ok & (Lp + t.head_lb[arc] < known(q) + BOUND_TOL)
-                if max_corrections is not None:
-                    keep &= q <= max_corrections
-                stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(keep))
-                ok = keep
-            idx = np.flatnonzero(ok)
-            arc, src = arc[idx], src[idx]
-            r = np.where(t.head_vertical[arc], hp[idx], vp[idx])
-            if not t.use_masks:
-                # Cheap first pass: drop what a point's corner labels already dominate.
-                j, Lj = heads[arc], Lp[idx]
-                free = ((Lj < corners.L1[j]) | (r < corners.r1[j])) & (
-                    (Lj < corners.L2[j]) | (r < corners.r2[j])
-                )
-                stats.dominated += int(free.size - np.count_nonzero(free))
-                idx, arc, src, r = idx[free], arc[free], src[free], r[free]
-            parts.append((heads[arc], f_mask[src] | t.head_bit[arc], Lp[idx], r, f_lab[src]))
+            bound = _Bound(k + 1, known, max_corrections) if prune else None
+            parts.append(_extend(instance, t, layer, a, b, bound, corners, stats))
         if not parts:
             break
         c_node, c_mask, c_L, c_r, c_parent = (np.concatenate(col) for col in zip(*parts))
