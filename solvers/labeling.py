@@ -60,15 +60,19 @@ Upper bounds
 
 Exactness
     Take a front point ``(k*, L*)``, the shortest length with at most ``k*`` corrections, and a
-    path P attaining it. Follow P's labels layer by layer. If all are kept, the search arrives
-    at B with ``k*`` corrections and length ``L*``. If one is dominated, the dominating label's
-    completion along P's remaining legs is a path with no more corrections and no greater
-    length, which attains the same front value; repeat the argument with it (there are finitely
-    many labels and each step strictly lowers ``(creation order)``). If one is dropped by a
-    bound, a known path has at most ``k*`` corrections and length at most ``L*``, so it attains
-    the front value too, and the final Pareto filter keeps one of them. So every front value is
-    reached, and nothing shorter than a front value is ever reported because every reported
-    path is feasible (the checker confirms it).
+    path P attaining it. Follow P's prefixes, one leg at a time, to the first one whose label
+    the search does not expand. If there is none, the search arrives at B along P. If that
+    label was dropped by a bound, a known path has at most ``k*`` corrections and length at
+    most ``L*``, so it attains the front value. If it was dominated, some expanded label X at
+    the same point dominates it (the dominating label, or, if that one was dominated in turn,
+    the label that dominated it: dominance is transitive, and the last label of such a chain
+    survives its layer and is expanded). X followed by P's remaining legs is a path P' with
+    no more corrections and no greater length, so it attains the front value too, and its
+    first unexpanded prefix lies at least one leg further along P's legs. Repeating, after at
+    most as many steps as P has legs, either the search arrives at B with at most ``k*``
+    corrections and length at most ``L*``, or a known path does. The final Pareto filter of
+    arrivals and known paths therefore has every front value, and it reports nothing better
+    than the front, since every path it reports is feasible (the checker confirms it).
 
 Elementarity (decremental state-space relaxation)
     Paths must not repeat a point. Tracking every visited point would make dominance useless,

@@ -16,6 +16,9 @@ name = "dataset2"
 [[instances]]
 generate = { area_km = [16, 8], density = 0.3, params = { delta = 0.0025 } }
 seeds = [1, 2, 3]
+
+[[instances]]                         # no correction points: infeasible
+generate = { area_km = [16, 8], density = 0.0, params = { delta = 0.0025 } }
 """
 
 TIMING = ["runtime_s"]
@@ -28,10 +31,10 @@ def write_grid(tmp_path, text=GRID, name="grid.toml"):
 
 
 def test_grid_expands_to_instances_times_methods(tmp_path):
-    """Four instances and two exact methods give eight runs, each exact method seedless."""
+    """Five instances and two exact methods give ten runs, each exact method seedless."""
     runs = read_grid(write_grid(tmp_path))
-    assert len(runs) == 8
-    assert {r.instance for r in runs} == {"dataset2"} | {f"gen-16x8km-s{s}" for s in (1, 2, 3)}
+    assert len(runs) == 10
+    assert {r.instance for r in runs} == {"dataset2"} | {f"gen-16x8km-s{s}" for s in range(4)}
     assert all(r.seed is None and r.time_limit == 120 for r in runs)
 
 
@@ -44,6 +47,10 @@ def local_table(tmp_path_factory):
 def test_local_campaign_table_is_tidy_and_exact(local_table):
     """Every run has its rows; the exact methods have zero gap and agree point by point."""
     t = local_table
+    infeasible = t["instance"] == "gen-16x8km-s0"
+    assert list(t[infeasible]["status"]) == ["infeasible", "infeasible"]
+    assert t[infeasible]["corrections"].isna().all() and (t[infeasible]["reason"] != "").all()
+    t = t[~infeasible]
     assert set(t["method"]) == {"label", "milp"} and set(t["status"]) == {"optimal"}
     assert (t["gap"].abs() < 1e-9).all()
     by = {m: t[t["method"] == m][["instance", "corrections", "length"]] for m in ("label", "milp")}
@@ -80,9 +87,9 @@ def test_resume_skips_runs_already_done(tmp_path):
     full = run_campaign(read_grid(write_grid(tmp_path)), out, workers=1, progress=False)
     assert set(full["method"]) == {"label", "milp"}
     kept = full[full["method"] == "label"].reset_index(drop=True)
-    pd.testing.assert_frame_equal(kept, first.reset_index(drop=True), check_dtype=False)
+    pd.testing.assert_frame_equal(kept, first.reset_index(drop=True))
     again = run_campaign(read_grid(write_grid(tmp_path)), out, workers=1, progress=False)
-    pd.testing.assert_frame_equal(again, full, check_dtype=False)
+    pd.testing.assert_frame_equal(again, full)
 
 
 @pytest.mark.parametrize(

@@ -243,7 +243,10 @@ def run_one(run: Run) -> list[dict[str, Any]]:
     # keeps every run finished before it.
     result = METHODS[run.method](instance, run.objective, run.time_limit, run.seed)
     runtime = time.perf_counter() - began
-    exact = result if run.method == "label" else solve(instance, "label", "pareto")
+    complete = (
+        run.method == "label" and run.objective == "pareto" and result.status.value == "optimal"
+    )
+    exact = result if complete else solve(instance, "label", "pareto")
     front = [(p.corrections, p.length) for p in exact.front]
     reason = result.reason or ""
     if not result.front:
@@ -290,7 +293,8 @@ def _row(
 def _read_table(path: Path) -> pd.DataFrame:
     if path.suffix.lower() == ".parquet":
         return pd.read_parquet(path)
-    return pd.read_csv(path, dtype={"seed": str, "reason": str, "path": str}, keep_default_na=False)
+    table = pd.read_csv(path, dtype={"seed": str, "reason": str, "path": str})
+    return table.fillna({"seed": "", "reason": "", "path": ""})
 
 
 def _tidy(rows: Iterable[dict[str, Any]]) -> pd.DataFrame:
