@@ -387,7 +387,11 @@ def _execute(
             raise GridError(
                 "--scheduler needs Dask distributed (pip install 'uavplan[campaign]')"
             ) from None
-        with Client(scheduler, timeout="30s") as client:
+        try:
+            client = Client(scheduler, timeout="30s")
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise GridError(f"--scheduler: cannot reach {scheduler!r} ({exc})") from None
+        with client:
             futures = client.map(run_one, todo, pure=False)
             for future in dask_completed(futures):
                 yield future.result()

@@ -118,8 +118,9 @@ def build_parser() -> argparse.ArgumentParser:
         default="dataset1",
         help="parameter set (default: dataset1)",
     )
+    over = g.add_argument_group("parameter values (override the set's)")
     for name in REQUIRED_PARAMETERS:
-        g.add_argument(f"--{name}", type=float, metavar="X", help=argparse.SUPPRESS)
+        over.add_argument(f"--{name}", type=float, metavar="X")
     g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>)")
     g.add_argument("-o", "--output", required=True, metavar="FILE.csv")
 
