@@ -90,8 +90,8 @@ def _kernel(
 def numba_extend(instance, t, layer, a, b, bound, corners, stats):
     """Drop-in for ``labeling._extend`` computing the same candidates with :func:`_kernel`."""
     arcs = instance.arcs
-    finite = t.head_needed[np.isfinite(t.head_needed)]
-    top = int(finite.max(initial=0))
+    needed = arcs.corrections_to_end  # per point: cheap, unlike a pass over every arc
+    top = int(needed[np.isfinite(needed)].max(initial=0))
     if bound is None:
         k1, cap, ub = 0, -1, np.full(1, np.inf)
     else:

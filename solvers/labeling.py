@@ -87,8 +87,10 @@ Speed
     The work is in numpy's C loops over whole arrays: on a 1000 km x 1000 km instance (61 102
     points, 3.4 million arcs, 107 layers) the whole search makes about 40 000 Python-level
     function calls. Compiling the extension step with numba (``benchmarks/numba_kernel.py``
-    swaps it for a numba loop computing the same candidates) made the whole search 1.03-1.05
-    times faster, so numba is not a dependency.
+    swaps it for a numba loop computing the same candidates) makes the whole search 1.5-1.7
+    times faster at 400-1000 km. numba is still not a dependency: the continental target
+    (60 s) is met about nine times over without it, and its first-use compilation (0.8 s)
+    is a hundred times data set 1's whole solve.
 
 The :func:`enumerate_paths` generator lists every elementary feasible path up to a length bound,
 for methods (Problem 2) that must evaluate all candidates under another length model.
