@@ -33,6 +33,7 @@ address; the tables are the same (runtimes aside).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import os
 import sys
@@ -216,12 +217,12 @@ def _params(value: Any, bad: Callable[[str], GridError]) -> Parameters:
         return DATASET_PARAMETERS[value]
     if not isinstance(value, dict):
         raise bad("'params' must be a parameter set's name or a table of values")
-    base = DATASET_PARAMETERS["dataset1"].as_dict()
-    unknown = set(value) - set(base)
+    base = DATASET_PARAMETERS["dataset1"]
+    unknown = set(value) - set(base.as_dict())
     if unknown:
         raise bad(f"unknown parameter '{sorted(unknown)[0]}'")
     try:
-        return Parameters(**{**base, **value})
+        return dataclasses.replace(base, **value)
     except ParameterError as exc:
         raise bad(str(exc)) from None
 

@@ -9,6 +9,7 @@ methods disagree (a bug).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import sys
@@ -20,7 +21,6 @@ from .model import (
     Instance,
     InstanceError,
     ParameterError,
-    Parameters,
     check,
     generate,
     load,
@@ -245,10 +245,9 @@ def _generate(args: argparse.Namespace) -> int:
     if len(args.area_km) > 2:
         raise UsageError("--area-km: give one side, or the x and y extent")
     area = args.area_km[0] if len(args.area_km) == 1 else (args.area_km[0], args.area_km[1])
-    base = DATASET_PARAMETERS[args.params].as_dict()
-    base.update({k: getattr(args, k) for k in REQUIRED_PARAMETERS if getattr(args, k) is not None})
+    overrides = {k: getattr(args, k) for k in REQUIRED_PARAMETERS if getattr(args, k) is not None}
     try:
-        params = Parameters(**base)
+        params = dataclasses.replace(DATASET_PARAMETERS[args.params], **overrides)
         instance = generate(
             area,
             seed=args.seed,
