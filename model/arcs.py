@@ -124,6 +124,28 @@ class CandidateArcs:
         return dist
 
     @cached_property
+    def distance_from_start(self) -> np.ndarray:
+        """Shortest length (m) from A to each row over candidate arcs; ``inf`` if none.
+
+        Errors are ignored, so this is a lower bound on the length flown before any row.
+        """
+        dist = dijkstra(self.matrix, directed=True, indices=self.start)
+        dist.setflags(write=False)
+        return dist
+
+    @cached_property
+    def corrections_from_start(self) -> np.ndarray:
+        """Fewest corrections made up to and including each row on any arc path from A.
+
+        A path from A to a correction point over ``m`` arcs makes ``m`` corrections, the last at
+        that point (a breadth-first search from A, errors ignored); A has 0. For B this counts
+        B as well, so it is one more than the fewest corrections of a path.
+        """
+        hops = shortest_path(self.matrix, directed=True, unweighted=True, indices=self.start)
+        hops.setflags(write=False)
+        return hops
+
+    @cached_property
     def corrections_to_end(self) -> np.ndarray:
         """Fewest correction points between each row and B on any arc path; ``inf`` if none.
 

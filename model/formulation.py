@@ -1,5 +1,10 @@
 r"""The two-objective MILP of Problem 1 (the paper's Eq. 13) as solver-neutral data.
 
+Two formulations of the same problem share the arc columns and the flow rows: ``big-m``, the
+paper's model with arrival-error variables, and ``arc-flow``, a strengthened form that carries
+one residual error along the flown arcs. Both are exact; :func:`build_milp` builds either, and
+every backend in :mod:`uavplan.solvers.backends` solves the matrix it returns.
+
 Sets and data
     :math:`V` vertical and :math:`H` horizontal correction points, start :math:`A`, end
     :math:`B`; :math:`E` the candidate arcs (:mod:`uavplan.model.arcs`) with lengths
@@ -7,21 +12,23 @@ Sets and data
     :math:`(\alpha_1, \alpha_2)` on :math:`V`, :math:`(\beta_1, \beta_2)` on :math:`H`,
     :math:`(\theta, \theta)` at :math:`B`.
 
-Variables
+Shared part
     :math:`x_{ij} \in \{0, 1\}` for :math:`(i, j) \in E`: the leg from i to j is flown.
+    Objectives (Eq. 13): length :math:`\sum_{E} d_{ij} x_{ij}` and corrections
+    :math:`\sum_{E, j \ne B} x_{ij}`.
+    (flow) :math:`\sum_j x_{Aj} = 1`, :math:`\sum_i x_{iB} = 1`, and for every correction
+    point :math:`\sum_i x_{ij} = \sum_k x_{jk} \le 1` (each point visited at most once).
+    (ε) :math:`\sum_{E, j \ne B} x_{ij} \le \varepsilon`, set by the solver (the ε-constraint
+    method on the number of corrections).
+    (cap) :math:`\sum_E d_{ij} x_{ij} \le \bar L`, set by the solver: an objective cutoff for
+    the length, or the length cap of a lexicographic second stage.
+
+big-m: arrival errors
     :math:`p_j \in [0, \bar v_j]`, :math:`q_j \in [0, \bar h_j]` for every :math:`j \ne A`:
     vertical and horizontal error on arrival at j, before its correction. Their bounds are the
-    limits of j, so the bounds *are* the correction constraints.
-
-Objectives (Eq. 13)
-    length :math:`\sum_{E} d_{ij} x_{ij}` and corrections :math:`\sum_{E, j \ne B} x_{ij}`.
-
-Constraints
-    (flow)  :math:`\sum_j x_{Aj} = 1`, :math:`\sum_i x_{iB} = 1`, and for every correction
-    point :math:`\sum_i x_{ij} = \sum_k x_{jk} \le 1` (each point visited at most once).
-
-    (errors) the error after the correction at i is 0 for the corrected component and the
-    arrival error otherwise; it grows by :math:`\delta d_{ij}` along a flown arc:
+    limits of j, so the bounds *are* the correction constraints. The error after the correction
+    at i is 0 for the corrected component and the arrival error otherwise; it grows by
+    :math:`\delta d_{ij}` along a flown arc:
 
     * into j from :math:`i \in V \cup \{A\}` (vertical error reset at i):
       :math:`p_j \ge \delta d_{ij} x_{ij}`;
@@ -36,33 +43,93 @@ Constraints
     smallest valid value. Written out, the rows are
     :math:`p_j - p_i - (\beta_1 + \delta d_{ij}) x_{ij} \ge -\beta_1` and the like.
 
-    (ε) :math:`\sum_{E, j \ne B} x_{ij} \le \varepsilon`, the last row, its upper bound set by
-    the solver (the ε-constraint method on the number of corrections).
+    Why it is exact: error variables are only bounded below by the rows, so any feasible
+    solution has :math:`p, q` at least the true arrival errors, which therefore respect the
+    limits. Conversely the true errors of a feasible path satisfy every row.
 
-Why it is exact
-    Error variables are only bounded below by the rows, so any feasible solution has
-    :math:`p, q` at least the true arrival errors, which therefore respect the limits: the
-    path from A is feasible. Conversely the true errors of a feasible path satisfy every row.
-    Flow conservation also admits cycles detached from the path; they only add length, so no
-    optimum of the length objective contains one, and the solvers read the path from A anyway.
+arc-flow: one carried residual
+    After the correction at a point one error is zero, so the state leaving a point is one
+    number, the *residual* :math:`r_i`: the horizontal error left after a vertical correction,
+    the vertical error left after a horizontal one (:math:`r_A = 0`). Write :math:`c(i)` for
+    that component (h for :math:`i \in V`, v for :math:`i \in H`). Along an arc
+    :math:`(i, j)` the component :math:`c(i)` arrives at j as :math:`r_i + \delta d_{ij}`, the
+    other one as :math:`\delta d_{ij}` (it was reset at i). If j corrects the other component
+    (consecutive corrections alternate), j's residual is :math:`\delta d_{ij}`, fixed by the
+    arc alone; if j is of the same kind as i, the residual is carried on:
+    :math:`r_j = r_i + \delta d_{ij}`. A counts as being of neither kind.
+
+    Variables :math:`y_{ij} \ge 0` for arcs leaving a correction point: the residual carried
+    on the arc. Rows:
+
+    * (capacity) :math:`y_{ij} \le \kappa_{ij} x_{ij}` with
+      :math:`\kappa_{ij} = \min(\bar c_i, \bar c_j - \delta d_{ij})`, where
+      :math:`\bar c_j` is j's limit on component :math:`c(i)` (:math:`\theta` less the strict
+      margin at B) and :math:`\bar c_i` i's own limit on it, which bounds :math:`r_i`. This is
+      the correction constraint on the carried component, and it replaces both big-M rows.
+    * (residual) for every correction point j:
+      :math:`\sum_k y_{jk} \ge \sum_{i:\,\mathrm{kind}(i) = \mathrm{kind}(j)}
+      (y_{ij} + \delta d_{ij} x_{ij}) + \sum_{i:\,\mathrm{kind}(i) \ne \mathrm{kind}(j)}
+      \delta d_{ij} x_{ij}`.
+    * The reset component needs no row: :math:`\delta d_{ij} \le \bar v_j, \bar h_j` is a
+      property of the arc, and arcs that break it (or whose :math:`\kappa_{ij} < 0`) get
+      :math:`x_{ij} \le 0`.
+
+    Why it is exact: on a path exactly one arc leaves each visited point and y vanishes on
+    unused arcs, so the residual row says the y of the arc flown out of j is at least the
+    true residual of j (by induction from A); the capacity then bounds the true carried error
+    on arrival. Conversely the true residuals satisfy every row with equality. The LP
+    relaxation is tighter than big-M's: a fractional :math:`x_{ij}` scales the residual it
+    carries and its capacity together instead of switching a row off by a constant.
+
+    Valid inequalities added (each holds for every path):
+
+    * :math:`x_{ij} + x_{ji} \le 1` for every pair of opposite arcs (a path visits each point
+      once, so it cannot fly both);
+    * :math:`\sum_{E, j \ne B} x_{ij} \ge c_A`, with :math:`c_A` the fewest correction points
+      of any arc path from A to B (breadth-first search, errors ignored);
+    * :math:`\sum_E d_{ij} x_{ij} \ge \ell_A`, with :math:`\ell_A` the shortest arc-path length
+      from A to B (Dijkstra, errors ignored).
+
+Arc elimination (:meth:`MilpData.removable`)
+    A path through :math:`(i, j)` is at least :math:`\ell^A_i + d_{ij} + \ell^B_j` long and
+    makes at least :math:`c^A_i + [j \ne B] + c^B_j` corrections (shortest-path and
+    breadth-first bounds from A and to B). Against an incumbent of length :math:`U`, or a
+    correction bound ε, an arc whose bound exceeds it can be fixed to 0 without losing any path
+    that beats the incumbent or respects ε.
 
 Modelling choices
     The strict limit at B (errors < θ) is modelled as ``<= theta - STRICT_MARGIN``; the checker
-    applies the strict rule to every returned path.
+    applies the strict rule to every returned path. Flow conservation also admits cycles
+    detached from the path; they only add length, so no optimum of the length objective
+    contains one, and the solvers read the path from A anyway.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 
+from .checker import check
 from .instance import Instance
 from .kinds import Kind
 
 STRICT_MARGIN = 1e-9
 """Units by which the strict limit at B is tightened in the MILP."""
+
+FORMULATIONS = ("big-m", "arc-flow")
+"""Names accepted by :func:`build_milp` (and ``uavplan solve --formulation``)."""
+
+CUTOFF_SLACK = (1e-9, 1e-6)
+"""(relative, absolute m) slack added to a length cutoff, so that the incumbent itself stays."""
+
+
+def loosen(length: float) -> float:
+    """Return ``length`` (m) with :data:`CUTOFF_SLACK` added: a cutoff that keeps its path."""
+    rel, tol = CUTOFF_SLACK
+    return length * (1.0 + rel) + tol
 
 
 @dataclass(frozen=True, eq=False)
@@ -71,20 +138,26 @@ class MilpData:
 
     Attributes
     ----------
+    formulation
+        ``"big-m"`` or ``"arc-flow"`` (see the module docstring).
     length, corrections
         The two objective vectors (m; count).
     matrix
         Constraint matrix (CSR), rows as described in the module docstring.
     integrality
         True for the binary arc columns.
-    arc_tail, arc_head
-        Rows (instance rows) of the tail and head of each arc column ``0 .. n_arcs - 1``.
+    arc_tail, arc_head, arc_length
+        Rows (instance rows) of the tail and head, and the length (m), of each arc column
+        ``0 .. n_arcs - 1`` (the candidate arcs, in their order).
     p_col, q_col
-        Column of :math:`p_j` / :math:`q_j` per instance row (-1 for A).
-    eps_row
-        Index of the ε row (corrections).
+        big-m: column of :math:`p_j` / :math:`q_j` per instance row (-1 for A); arc-flow: all -1.
+    y_col
+        arc-flow: column of :math:`y_{ij}` per arc (-1 for arcs from A); big-m: all -1.
+    eps_row, length_row
+        Index of the ε row (corrections) and of the length row (cutoff).
     """
 
+    formulation: str
     length: np.ndarray
     corrections: np.ndarray
     matrix: sp.csr_matrix
@@ -95,9 +168,12 @@ class MilpData:
     integrality: np.ndarray
     arc_tail: np.ndarray
     arc_head: np.ndarray
+    arc_length: np.ndarray
     p_col: np.ndarray
     q_col: np.ndarray
+    y_col: np.ndarray
     eps_row: int
+    length_row: int
 
     @property
     def n_arcs(self) -> int:
@@ -118,117 +194,275 @@ class MilpData:
             rows.append(succ[rows[-1]])
         return rows
 
+    def solution(self, instance: Instance, path: list[int] | tuple[int, ...]) -> np.ndarray:
+        """Return the column vector of a feasible path (point numbers): a MIP start.
 
-def build_milp(instance: Instance) -> MilpData:
-    """Build the big-M MILP of the module docstring over the candidate arcs of ``instance``."""
-    arcs, prm, kinds = instance.arcs, instance.params, instance.kinds
-    n, m = instance.n, arcs.count
-    tail, head, d = arcs.tails, arcs.heads, arcs.lengths
-    start, end = instance.start, instance.end
-    others = np.flatnonzero(np.arange(n) != start)
-    p_col = np.full(n, -1, dtype=np.int64)
-    q_col = np.full(n, -1, dtype=np.int64)
-    p_col[others] = m + np.arange(others.size)
-    q_col[others] = m + others.size + np.arange(others.size)
-    n_cols = m + 2 * others.size
+        The arcs of the path are 1; the error columns hold the path's true errors as the
+        checker measures them (arrival errors for big-m, carried residuals for arc-flow).
 
-    vlim = np.zeros(n)
-    hlim = np.zeros(n)
+        Raises
+        ------
+        ValueError
+            If the path is infeasible, or uses a leg that is not a candidate arc.
+        """
+        report = check(instance, path)
+        if not report.feasible:
+            raise ValueError(f"path {list(path)} is infeasible: {report.first_violation}")
+        rows = [instance.row_of(p) for p in path]
+        key = self.arc_tail * instance.n + self.arc_head
+        order = np.argsort(key)
+        legs = np.asarray(rows[:-1], dtype=np.int64) * instance.n + np.asarray(rows[1:])
+        pos = np.searchsorted(key[order], legs)
+        pos = np.minimum(pos, key.size - 1)
+        if key.size == 0 or np.any(key[order][pos] != legs):
+            raise ValueError(f"path {list(path)} uses a leg that is not a candidate arc")
+        cols = order[pos]
+        x = np.zeros(self.shape[1])
+        x[cols] = 1.0
+        if self.formulation == "big-m":
+            for leg, head in zip(report.legs, rows[1:]):
+                x[self.p_col[head]], x[self.q_col[head]] = leg.v, leg.h
+        else:
+            # the arc leaving rows[k] carries the residual left at rows[k] by leg k - 1
+            for col, leg, here in zip(cols[1:], report.legs, rows[1:]):
+                vertical = instance.kinds[here] == Kind.VERTICAL
+                x[self.y_col[col]] = leg.h if vertical else leg.v
+        return x
+
+    def removable(
+        self, instance: Instance, max_length: float = math.inf, max_corrections: float = math.inf
+    ) -> np.ndarray:
+        """Arcs that no path of length at most ``max_length`` with at most ``max_corrections``
+        corrections can use (a boolean mask over the arc columns; see the module docstring)."""
+        arcs = instance.arcs
+        t, h = self.arc_tail, self.arc_head
+        out = np.zeros(self.n_arcs, dtype=bool)
+        if math.isfinite(max_length):
+            through = arcs.distance_from_start[t] + self.arc_length + arcs.distance_to_end[h]
+            out |= through > loosen(max_length)
+        if math.isfinite(max_corrections):
+            via = (
+                arcs.corrections_from_start[t]
+                + (h != instance.end)
+                + arcs.corrections_to_end[h]
+            )
+            out |= via > max_corrections + 0.5
+        return out
+
+
+class _Rows:
+    """Accumulates sparse rows as (row, column, value) triplets with their bounds."""
+
+    def __init__(self) -> None:
+        self.i: list[np.ndarray] = []
+        self.j: list[np.ndarray] = []
+        self.v: list[np.ndarray] = []
+        self.lower: list[np.ndarray] = []
+        self.upper: list[np.ndarray] = []
+        self.count = 0
+
+    def block(self, size: int, lower: np.ndarray | float, upper: np.ndarray | float) -> int:
+        """Open ``size`` new rows with bounds; return the index of the first."""
+        first = self.count
+        self.lower.append(np.broadcast_to(np.asarray(lower, dtype=float), (size,)))
+        self.upper.append(np.broadcast_to(np.asarray(upper, dtype=float), (size,)))
+        self.count += size
+        return first
+
+    def add(self, r: np.ndarray, c: np.ndarray, v: np.ndarray | float) -> None:
+        """Add entries ``A[r, c] += v``."""
+        r = np.asarray(r, dtype=np.int64)
+        self.i.append(r)
+        self.j.append(np.asarray(c, dtype=np.int64))
+        self.v.append(np.broadcast_to(np.asarray(v, dtype=float), r.shape))
+
+    def matrix(self, n_cols: int) -> sp.csr_matrix:
+        """The rows as a CSR matrix (duplicate entries summed)."""
+        return sp.csr_matrix(
+            (np.concatenate(self.v), (np.concatenate(self.i), np.concatenate(self.j))),
+            shape=(self.count, n_cols),
+        )
+
+
+def _limits(instance: Instance) -> tuple[np.ndarray, np.ndarray]:
+    """(vertical, horizontal) arrival limits per row, θ less the margin at B, 0 at A."""
+    prm, kinds = instance.params, instance.kinds
+    vlim = np.zeros(instance.n)
+    hlim = np.zeros(instance.n)
     for kind in (Kind.VERTICAL, Kind.HORIZONTAL, Kind.END):
         lv, lh = prm.limits(kind)
         if kind is Kind.END:
             lv = lh = prm.theta - STRICT_MARGIN
         vlim[kinds == kind], hlim[kinds == kind] = lv, lh
-    col_lower = np.zeros(n_cols)
-    col_upper = np.ones(n_cols)
-    col_upper[p_col[others]] = vlim[others]
-    col_upper[q_col[others]] = hlim[others]
-    integrality = np.zeros(n_cols, dtype=bool)
-    integrality[:m] = True
+    return vlim, hlim
 
-    rows_i: list[np.ndarray] = []
-    rows_j: list[np.ndarray] = []
-    vals: list[np.ndarray] = []
-    lower: list[np.ndarray] = []
-    upper: list[np.ndarray] = []
-    n_rows = 0
 
-    def add(r: np.ndarray, c: np.ndarray, v: np.ndarray) -> None:
-        rows_i.append(np.asarray(r, dtype=np.int64))
-        rows_j.append(np.asarray(c, dtype=np.int64))
-        vals.append(np.asarray(v, dtype=float))
-
-    arc_ids = np.arange(m)
-    # flow at A and B
-    add(
-        np.zeros(np.count_nonzero(tail == start)),
-        arc_ids[tail == start],
-        np.ones(np.count_nonzero(tail == start)),
-    )
-    add(
-        np.ones(np.count_nonzero(head == end)),
-        arc_ids[head == end],
-        np.ones(np.count_nonzero(head == end)),
-    )
-    lower += [np.ones(2)]
-    upper += [np.ones(2)]
-    n_rows = 2
-    # conservation and at-most-once at each correction point
+def _flow(instance: Instance, rows: _Rows) -> None:
+    """Flow at A and B, conservation and at-most-once at each correction point."""
+    arcs, kinds = instance.arcs, instance.kinds
+    tail, head, m = arcs.tails, arcs.heads, arcs.count
+    ids = np.arange(m)
+    r = rows.block(2, 1.0, 1.0)
+    from_a, into_b = tail == instance.start, head == instance.end
+    rows.add(np.full(from_a.sum(), r), ids[from_a], 1.0)
+    rows.add(np.full(into_b.sum(), r + 1), ids[into_b], 1.0)
     corr = np.flatnonzero((kinds == Kind.VERTICAL) | (kinds == Kind.HORIZONTAL))
-    cons_row = np.full(n, -1, dtype=np.int64)
-    cons_row[corr] = n_rows + np.arange(corr.size)
-    once_row = np.full(n, -1, dtype=np.int64)
-    once_row[corr] = n_rows + corr.size + np.arange(corr.size)
-    into = cons_row[head] >= 0
-    outof = cons_row[tail] >= 0
-    add(cons_row[head[into]], arc_ids[into], np.ones(np.count_nonzero(into)))
-    add(cons_row[tail[outof]], arc_ids[outof], -np.ones(np.count_nonzero(outof)))
-    add(once_row[head[into]], arc_ids[into], np.ones(np.count_nonzero(into)))
-    lower += [np.zeros(corr.size), np.full(corr.size, -np.inf)]
-    upper += [np.zeros(corr.size), np.ones(corr.size)]
-    n_rows += 2 * corr.size
-    # error propagation, one row per arc and component
-    gd = prm.delta * d
+    cons_row = np.full(instance.n, -1, dtype=np.int64)
+    cons_row[corr] = rows.block(corr.size, 0.0, 0.0) + np.arange(corr.size)
+    once_row = np.full(instance.n, -1, dtype=np.int64)
+    once_row[corr] = rows.block(corr.size, -np.inf, 1.0) + np.arange(corr.size)
+    into, outof = cons_row[head] >= 0, cons_row[tail] >= 0
+    rows.add(cons_row[head[into]], ids[into], 1.0)
+    rows.add(cons_row[tail[outof]], ids[outof], -1.0)
+    rows.add(once_row[head[into]], ids[into], 1.0)
+
+
+def _big_m(instance: Instance, rows: _Rows) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """The big-M error rows; return (columns, p_col, q_col, column upper bounds beyond arcs)."""
+    arcs, prm, kinds = instance.arcs, instance.params, instance.kinds
+    n, m = instance.n, arcs.count
+    tail, head = arcs.tails, arcs.heads
+    others = np.flatnonzero(np.arange(n) != instance.start)
+    p_col = np.full(n, -1, dtype=np.int64)
+    q_col = np.full(n, -1, dtype=np.int64)
+    p_col[others] = m + np.arange(others.size)
+    q_col[others] = m + others.size + np.arange(others.size)
+    vlim, hlim = _limits(instance)
+    upper = np.concatenate([vlim[others], hlim[others]])
+    gd = prm.delta * arcs.lengths
+    ids = np.arange(m)
     for col_of, carried, big in (
         (p_col, Kind.HORIZONTAL, prm.beta1),
         (q_col, Kind.VERTICAL, prm.alpha2),
     ):
-        r = n_rows + arc_ids
         carry = kinds[tail] == carried
-        add(r, col_of[head], np.ones(m))
-        add(r[carry], col_of[tail[carry]], -np.ones(np.count_nonzero(carry)))
-        add(r, arc_ids, np.where(carry, -(big + gd), -gd))
-        lower.append(np.where(carry, -big, 0.0))
-        upper.append(np.full(m, np.inf))
-        n_rows += m
-    # ε row: number of corrections
-    eps_row = n_rows
-    not_end = arc_ids[head != end]
-    add(np.full(not_end.size, eps_row), not_end, np.ones(not_end.size))
-    lower.append(np.array([-np.inf]))
-    upper.append(np.array([np.inf]))
-    n_rows += 1
+        r = rows.block(m, np.where(carry, -big, 0.0), np.inf) + ids
+        rows.add(r, col_of[head], 1.0)
+        rows.add(r[carry], col_of[tail[carry]], -1.0)
+        rows.add(r, ids, np.where(carry, -(big + gd), -gd))
+    return m + 2 * others.size, p_col, q_col, upper
 
-    matrix = sp.csr_matrix(
-        (np.concatenate(vals), (np.concatenate(rows_i), np.concatenate(rows_j))),
-        shape=(n_rows, n_cols),
-    )
+
+def _arc_flow(
+    instance: Instance, rows: _Rows, arc_upper: np.ndarray
+) -> tuple[int, np.ndarray, np.ndarray]:
+    """The arc-flow rows; return (columns, y_col, column upper bounds beyond arcs).
+
+    ``arc_upper`` (the arcs' column upper bounds) is set to 0 for structurally impossible arcs.
+    """
+    arcs, prm, kinds = instance.arcs, instance.params, instance.kinds
+    m = arcs.count
+    tail, head, d = arcs.tails, arcs.heads, arcs.lengths
+    gd = prm.delta * d
+    vlim, hlim = _limits(instance)
+    tail_kind, head_kind = kinds[tail], kinds[head]
+    from_v, from_h = tail_kind == Kind.VERTICAL, tail_kind == Kind.HORIZONTAL
+    # reset component: must fit j's limit on it by the arc alone
+    reset_limit = np.where(from_v, vlim[head], np.where(from_h, hlim[head], 0.0))
+    other_limit = np.where(from_v, hlim[head], np.where(from_h, vlim[head], 0.0))
+    start_ok = (tail != instance.start) | (gd <= np.minimum(vlim[head], hlim[head]))
+    # carried component c(i): its limit at j, and i's own limit on it
+    own = np.where(from_v, hlim[tail], np.where(from_h, vlim[tail], 0.0))
+    kappa = np.minimum(own, other_limit - gd)
+    carries = from_v | from_h
+    bad = (carries & ((gd > reset_limit) | (kappa < 0.0))) | ~start_ok
+    arc_upper[bad] = 0.0
+    kappa = np.maximum(kappa, 0.0)
+
+    y_arcs = np.flatnonzero(carries)
+    y_col = np.full(m, -1, dtype=np.int64)
+    y_col[y_arcs] = m + np.arange(y_arcs.size)
+    n_cols = m + y_arcs.size
+    # capacity: y_ij - kappa_ij x_ij <= 0
+    r = rows.block(y_arcs.size, -np.inf, 0.0) + np.arange(y_arcs.size)
+    rows.add(r, y_col[y_arcs], 1.0)
+    rows.add(r, y_arcs, -kappa[y_arcs])
+    # residual at each correction point j: out - same-kind in - delta d x >= 0
+    corr = np.flatnonzero((kinds == Kind.VERTICAL) | (kinds == Kind.HORIZONTAL))
+    res_row = np.full(instance.n, -1, dtype=np.int64)
+    res_row[corr] = rows.block(corr.size, 0.0, np.inf) + np.arange(corr.size)
+    rows.add(res_row[tail[y_arcs]], y_col[y_arcs], 1.0)
+    same = carries & (tail_kind == head_kind)
+    rows.add(res_row[head[same]], y_col[same], -1.0)
+    into = res_row[head] >= 0
+    rows.add(res_row[head[into]], np.flatnonzero(into), -gd[into])
+    # valid inequality: x_ij + x_ji <= 1 for opposite arcs
+    key = tail * instance.n + head
+    rev = head * instance.n + tail
+    order = np.argsort(key)
+    pos = np.minimum(np.searchsorted(key[order], rev), max(m - 1, 0))
+    has_rev = (key[order][pos] == rev) & (tail < head) if m else np.zeros(0, dtype=bool)
+    first = np.flatnonzero(has_rev)
+    second = order[pos[first]]
+    r = rows.block(first.size, -np.inf, 1.0) + np.arange(first.size)
+    rows.add(r, first, 1.0)
+    rows.add(r, second, 1.0)
+    return n_cols, y_col, kappa[y_arcs]
+
+
+def build_milp(instance: Instance, formulation: str = "big-m") -> MilpData:
+    """Build the MILP of the module docstring over the candidate arcs of ``instance``.
+
+    Parameters
+    ----------
+    instance
+        The instance.
+    formulation
+        ``"big-m"`` (the paper's model with arrival errors) or ``"arc-flow"`` (strengthened).
+
+    Raises
+    ------
+    ValueError
+        For an unknown formulation.
+    """
+    if formulation not in FORMULATIONS:
+        raise ValueError(
+            f"unknown formulation {formulation!r} (expected one of {', '.join(FORMULATIONS)})"
+        )
+    arcs = instance.arcs
+    m = arcs.count
+    rows = _Rows()
+    _flow(instance, rows)
+    arc_upper = np.ones(m)
+    none = np.full(instance.n, -1, dtype=np.int64)
+    if formulation == "big-m":
+        n_cols, p_col, q_col, extra_upper = _big_m(instance, rows)
+        y_col = np.full(m, -1, dtype=np.int64)
+        eps_lower, len_lower = -np.inf, -np.inf
+    else:
+        n_cols, y_col, extra_upper = _arc_flow(instance, rows, arc_upper)
+        p_col, q_col = none, none.copy()
+        eps_lower = float(arcs.corrections_to_end[instance.start])
+        len_lower = float(arcs.distance_to_end[instance.start])
+    ids = np.arange(m)
+    not_end = ids[arcs.heads != instance.end]
+    eps_row = rows.block(1, eps_lower if math.isfinite(eps_lower) else -np.inf, np.inf)
+    rows.add(np.full(not_end.size, eps_row), not_end, 1.0)
+    length_row = rows.block(1, len_lower if math.isfinite(len_lower) else -np.inf, np.inf)
+    rows.add(np.full(m, length_row), ids, arcs.lengths)
+
     length = np.zeros(n_cols)
-    length[:m] = d
+    length[:m] = arcs.lengths
     corrections = np.zeros(n_cols)
     corrections[not_end] = 1.0
+    integrality = np.zeros(n_cols, dtype=bool)
+    integrality[:m] = True
     return MilpData(
+        formulation=formulation,
         length=length,
         corrections=corrections,
-        matrix=matrix,
-        row_lower=np.concatenate(lower),
-        row_upper=np.concatenate(upper),
-        col_lower=col_lower,
-        col_upper=col_upper,
+        matrix=rows.matrix(n_cols),
+        row_lower=np.concatenate(rows.lower),
+        row_upper=np.concatenate(rows.upper),
+        col_lower=np.zeros(n_cols),
+        col_upper=np.concatenate([arc_upper, extra_upper]),
         integrality=integrality,
-        arc_tail=tail.copy(),
-        arc_head=head.copy(),
+        arc_tail=arcs.tails.copy(),
+        arc_head=arcs.heads.copy(),
+        arc_length=arcs.lengths.copy(),
         p_col=p_col,
         q_col=q_col,
+        y_col=y_col,
         eps_row=eps_row,
+        length_row=length_row,
     )

@@ -1,17 +1,27 @@
-"""How the problem is solved exactly: label-setting, the MILP on HiGHS, certification."""
+"""How the problem is solved exactly: label-setting, the MILP on four backends, certification."""
 
 from .front import METHODS, OBJECTIVES, CertificationError, same_length, solve
-from .highs import HighsMilp, MilpSolve
-from .labeling import LabelFront, enumerate_paths, label_front
+from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
+from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
+from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
 from .result import CheckerRejected, FrontPoint, Result, Status, certified_point
 
 __all__ = [
+    "BACKENDS",
+    "STARTS",
+    "WARM",
+    "Backend",
+    "SolveRequest",
+    "beam_paths",
+    "eq14_weights",
+    "make_backend",
+    "milp_front",
+    "weighted_ranges",
     "METHODS",
     "OBJECTIVES",
     "CertificationError",
     "CheckerRejected",
     "FrontPoint",
-    "HighsMilp",
     "LabelFront",
     "MilpSolve",
     "Result",

@@ -5,13 +5,11 @@ Objectives
     ``min-corrections``: fewest corrections, then shortest (one point);
     ``min-length``: shortest, then fewest corrections (one point).
 
-The MILP front is found by the ε-constraint method: ``k_min`` = fewest corrections, ``L*`` =
-shortest length at any count, then for ``k = k_min, k_min + 1, ...`` the shortest path with at
-most ``k`` corrections, until it reaches ``L*``; a ``k`` whose length does not beat ``k - 1`` is
-not a front point.
-No MIP start is passed: with HiGHS 1.16 a MIP start combined with presolve can end a solve
-at the start's value, reported as optimal, while a shorter path exists (seen on a 42-point
-instance). The certification path must not depend on it.
+    ``weighted``: the minimiser of the paper's Eq. 14 with preference α (one supported point;
+    see :mod:`uavplan.solvers.milp`).
+
+The MILP drivers (ε-constraint, lexicographic, weighted) and their options (backend,
+formulation, incumbents) are in :mod:`uavplan.solvers.milp`.
 
 Every path any method returns goes through :func:`uavplan.solvers.result.certified_point`, that
 is through the independent checker, before it is reported.
@@ -25,11 +23,11 @@ from collections.abc import Callable
 from typing import Any
 
 from ..model import Instance, reachability_issue
-from .highs import HighsMilp, MilpSolve
 from .labeling import label_front
+from .milp import eq14_weights, milp_front
 from .result import FrontPoint, Result, Status, certified_point
 
-OBJECTIVES = ("pareto", "min-corrections", "min-length")
+OBJECTIVES = ("pareto", "min-corrections", "min-length", "weighted")
 METHODS = ("label", "milp", "certify")
 
 
@@ -48,6 +46,12 @@ def solve(
     objective: str = "pareto",
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,
+    *,
+    backend: str = "highs",
+    formulation: str = "arc-flow",
+    start: str = "greedy",
+    warm: str = "cutoff",
+    preference: float | None = None,
 ) -> Result:
     """Solve Problem 1 exactly and return the front.
 
@@ -56,14 +60,19 @@ def solve(
     instance
         The instance.
     method
-        ``"label"`` (label-setting), ``"milp"`` (big-M MILP on HiGHS, ε-constraint) or
-        ``"certify"`` (both; every point must agree, else :class:`CertificationError`).
+        ``"label"`` (label-setting), ``"milp"`` (MILP, :func:`~uavplan.solvers.milp.milp_front`)
+        or ``"certify"`` (both; every point must agree, else :class:`CertificationError`).
     objective
-        ``"pareto"``, ``"min-corrections"`` or ``"min-length"``.
+        ``"pareto"``, ``"min-corrections"``, ``"min-length"`` or ``"weighted"``.
     time_limit
         Wall-clock limit in seconds for the whole call.
     progress
         Called with a one-line message as work advances (the CLI prints it to stderr).
+    backend, formulation, start, warm
+        MILP options (see :func:`~uavplan.solvers.milp.milp_front`); ``certify`` never starts
+        the MILP from label-setting's paths, so that its proof stays independent.
+    preference
+        α of the weighted objective, in (0, 1).
     """
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
@@ -71,6 +80,10 @@ def solve(
         raise ValueError(
             f"unknown objective {objective!r} (expected one of {', '.join(OBJECTIVES)})"
         )
+    if objective == "weighted" and (preference is None or not 0.0 < preference < 1.0):
+        raise ValueError("the weighted objective needs a preference alpha in (0, 1)")
+    if method == "certify" and start == "label":
+        raise ValueError("certify runs the MILP independently of label-setting: use another start")
     began = time.perf_counter()
     issue = reachability_issue(instance)
     if issue is not None:
@@ -84,19 +97,28 @@ def solve(
             reason=issue,
         )
     say = progress or (lambda _msg: None)
+    options: dict[str, Any] = dict(
+        backend=backend, formulation=formulation, start=start, warm=warm, preference=preference
+    )
     if method == "label":
-        return _label(instance, objective, time_limit, began)
+        return _label(instance, objective, time_limit, began, preference)
     if method == "milp":
-        return _milp(instance, objective, time_limit, began, say)
+        return milp_front(instance, objective, time_limit=time_limit, progress=say, **options)
     say("label-setting ...")
-    label = _label(instance, objective, time_limit, began)
-    say(f"label-setting done in {label.runtime:.2f} s; MILP on HiGHS ...")
+    label = _label(instance, objective, time_limit, began, preference)
+    say(f"label-setting done in {label.runtime:.2f} s; MILP on {backend} ({formulation}) ...")
     left = None if time_limit is None else time_limit - label.runtime
-    milp = _milp(instance, objective, left, time.perf_counter(), say)
+    milp = milp_front(instance, objective, time_limit=left, progress=say, **options)
     return _certify(instance, objective, label, milp, began)
 
 
-def _label(instance: Instance, objective: str, time_limit: float | None, began: float) -> Result:
+def _label(
+    instance: Instance,
+    objective: str,
+    time_limit: float | None,
+    began: float,
+    preference: float | None = None,
+) -> Result:
     raw = label_front(instance, first_only=objective == "min-corrections", time_limit=time_limit)
     points = [
         certified_point(instance, instance.ids_of(rows), Status.OPTIMAL, length, "label")
@@ -104,6 +126,10 @@ def _label(instance: Instance, objective: str, time_limit: float | None, began: 
     ]
     if objective == "min-length" and raw.complete:
         points = points[-1:]
+    if objective == "weighted" and raw.complete and points:
+        assert preference is not None
+        wl, wk = eq14_weights(instance, preference)
+        points = [min(points, key=lambda p: (wl * p.length + wk * p.corrections, p.corrections))]
     stats = {
         "labels": raw.stats.labels,
         "dominated": raw.stats.dominated,
@@ -140,132 +166,6 @@ def _label(instance: Instance, objective: str, time_limit: float | None, began: 
             stats=stats,
         )
     return Result(instance.name, "label", objective, points, Status.OPTIMAL, runtime, stats=stats)
-
-
-def _milp(
-    instance: Instance,
-    objective: str,
-    time_limit: float | None,
-    began: float,
-    say: Callable[[str], None],
-) -> Result:
-    deadline = math.inf if time_limit is None else began + time_limit
-    model = HighsMilp(instance)
-    solves: list[dict] = []
-    chain_bound = float(instance.arcs.distance_to_end[instance.start])
-
-    def rows_of(s: MilpSolve) -> list[int]:
-        return model.data.path_rows(s.x, instance.start)
-
-    def run(what: str, **kw: Any) -> MilpSolve:
-        left = deadline - time.perf_counter()
-        s = model.solve(what, time_limit=None if math.isinf(left) else left, **kw)
-        solves.append(
-            {
-                "objective": what,
-                **kw,
-                "status": s.status,
-                "value": s.objective,
-                "bound": s.bound,
-                "gap": s.gap,
-                "nodes": s.nodes,
-                "runtime_s": s.runtime,
-            }
-        )
-        say(
-            f"  HiGHS min {what} {kw.get('max_corrections', '')}: {s.status}, "
-            f"{s.objective:.4f} in {s.runtime:.1f} s"
-        )
-        return s
-
-    def point(s: MilpSolve, proved: bool, bound: float) -> FrontPoint:
-        """The incumbent of ``s`` as a front point; ``bound`` is a proved length bound for it."""
-        status = Status.OPTIMAL if proved else Status.TIME_LIMIT
-        rows = instance.ids_of(rows_of(s))
-        return certified_point(instance, rows, status, max(bound, chain_bound), "milp")
-
-    def shorter(*points: FrontPoint) -> FrontPoint:
-        return min(points, key=lambda p: p.length)
-
-    def done(points: list[FrontPoint], status: Status, reason: str | None = None) -> Result:
-        return Result(
-            instance.name,
-            "milp",
-            objective,
-            points,
-            status,
-            time.perf_counter() - began,
-            reason=reason,
-            stats={"solves": solves, "rows": model.data.shape[0], "columns": model.data.shape[1]},
-        )
-
-    first = run("corrections")
-    if first.status == "infeasible":
-        return done([], Status.INFEASIBLE, "HiGHS proved that no path satisfies the error limits")
-    if first.status != "optimal":
-        return done(
-            [point(first, False, chain_bound)] if first.x is not None else [],
-            Status.TIME_LIMIT,
-            "time limit reached before the fewest corrections were proved",
-        )
-    k_min = round(first.objective)
-    if objective == "min-corrections":
-        s = run("length", max_corrections=k_min)
-        if s.status == "optimal":
-            return done([point(s, True, s.bound)], Status.OPTIMAL)
-        found = [point(x, False, s.bound) for x in (s, first) if x.x is not None]
-        return done(
-            [shorter(*found)],
-            Status.TIME_LIMIT,
-            f"time limit reached before the shortest path with {k_min} corrections was proved",
-        )
-    shortest = run("length")
-    if shortest.status != "optimal":
-        found = [point(x, False, shortest.bound) for x in (shortest, first) if x.x is not None]
-        return done(
-            [shorter(*found)],
-            Status.TIME_LIMIT,
-            "time limit reached before the shortest length was proved",
-        )
-    if objective == "min-length":
-        lex = run("corrections", max_length=shortest.objective * (1 + 1e-9) + 1e-6)
-        if lex.status == "optimal":
-            s = run("length", max_corrections=round(lex.objective))
-            if s.status == "optimal":
-                return done([point(s, True, s.bound)], Status.OPTIMAL)
-        best = lex if lex.x is not None else shortest
-        return done(
-            [point(best, False, shortest.bound)],
-            Status.TIME_LIMIT,
-            "time limit reached before the fewest corrections at the shortest length were proved",
-        )
-    points: list[FrontPoint] = []
-    k = k_min
-    while True:
-        s = run("length", max_corrections=k)
-        if s.status != "optimal":
-            if s.x is not None:
-                p = point(s, False, s.bound)
-            elif not points:
-                p = point(first, False, s.bound)  # first has k_min = k corrections
-            else:
-                p = None
-            if p is not None and (not points or p.length < points[-1].length):
-                points.append(p)
-            return done(
-                points,
-                Status.TIME_LIMIT,
-                f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
-                "before it are proved",
-            )
-        p = point(s, True, s.bound)
-        if not points or (
-            p.length < points[-1].length and not same_length(p.length, points[-1].length)
-        ):
-            points.append(p)
-        if same_length(p.length, shortest.objective):
-            return done(points, Status.OPTIMAL)
-        k += 1
 
 
 def _certify(

@@ -556,6 +556,33 @@ def label_front(
             raise RuntimeError(f"more than {MAX_CRITICAL} critical points needed for elementarity")
 
 
+def beam_paths(
+    instance: Instance, width: int = BEAM_WIDTH, *, time_limit: float | None = None
+) -> list[tuple[int, float, list[int]]]:
+    """Return feasible paths found by a beam search: a fast heuristic, not exact.
+
+    The layered search of :func:`label_front` keeps only ``width`` labels per layer, ranked by
+    the corrections still needed (breadth-first bound to B), then by length plus the length
+    bound to B. Returned are the elementary arrivals ``(corrections, length, rows)`` that are
+    not dominated among themselves, sorted by corrections (empty if the beam finds none).
+    """
+    if width < 1:
+        raise ValueError(f"beam width must be at least 1, got {width}")
+    deadline = time.perf_counter() + (math.inf if time_limit is None else time_limit)
+    known = _Known()
+    _search(
+        instance,
+        [],
+        known,
+        max_corrections=None,
+        prune=True,
+        beam=width,
+        deadline=deadline,
+        stats=LabelStats(),
+    )
+    return _pareto(known.points)
+
+
 def enumerate_paths(
     instance: Instance, max_length: float, *, max_corrections: int | None = None
 ) -> Iterator[tuple[list[int], float]]:

@@ -1,0 +1,201 @@
+r"""The MILP solved with OR-Tools CP-SAT (backend ``ortools-cpsat``), which is integer-only.
+
+How the real-valued model becomes an integer one, and why the answer stays exact
+    * Binary arc columns stay binary. Every continuous column is an error quantity (units) and
+      enters every row with coefficient ±1 (both formulations; checked at load): it becomes an
+      integer :math:`Z = S_e z` with :math:`S_e = 10^6` per unit, its bounds rounded outward.
+    * A row with continuous columns is multiplied by :math:`S_e`; the arc coefficients
+      :math:`S_e a` are rounded *in the relaxing direction*: up, with the lower bound rounded
+      down, for the ``>=`` side; down, with the upper bound rounded up, for the ``<=`` side
+      (all arc values are 0 or 1, so each rounded row holds wherever the exact one does). Rows
+      with only arcs and integer data (flow, ε) are kept as they are; the length row is scaled
+      like the objective and rounded the same relaxing way.
+    * So the integer model is a *relaxation*: every feasible path is feasible in it. A
+      solution it returns is re-checked against the exact data; if the exact rows reject it
+      (only a path within about :math:`10^{-6}` units of a limit can be in that gap), a no-good
+      cut :math:`\sum_{(i,j) \in P} x_{ij} \le |P| - 1` removes it and CP-SAT is called again.
+    * The objective is scaled by :math:`S_c = 10^{12} / \max |c|` and rounded to nearest. With
+      :math:`A` the most arcs a path can have (:math:`\varepsilon + 1`, else the number of
+      points), every path's scaled objective is within :math:`A / 2` of :math:`S_c` times its
+      true value, so the reported bound is CP-SAT's bound less :math:`A / (2 S_c)` -- a valid
+      bound on the true optimum -- and the returned path is within :math:`A / S_c` of optimal
+      (about :math:`10^{-8}` m on data set 1, far below the 1e-6 m tolerance of the package).
+      The corrections objective is integral and is kept exactly.
+
+Cutoff: a row ``objective <= cutoff`` (rounded the relaxing way). MIP start: ``add_hint`` on
+every column. Two workers (the machine's cores), seed 0. Progress: CP-SAT's search log through
+``log_callback``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+from ortools.sat.python import cp_model
+
+from ...model import Instance
+from ...model.formulation import MilpData
+from .base import Backend, MilpSolve, Progress, SolveRequest, relative_gap
+
+ERROR_SCALE = 1e6
+"""Integer steps per unit of error."""
+
+OBJECTIVE_RANGE = 1e12
+"""The largest scaled objective coefficient."""
+
+MAX_NO_GOODS = 1000
+"""Exact re-checks that may fail before the backend gives up (a guard; never reached here)."""
+
+
+class CpSatBackend(Backend):
+    """The MILP scaled to integers (module docstring), solved by CP-SAT."""
+
+    name = "ortools-cpsat"
+
+    def __init__(
+        self, instance: Instance, data: MilpData, progress: Progress | None = None
+    ) -> None:
+        super().__init__(instance, data, progress)
+        self.base = cp_model.CpModel()
+        n_cols = data.shape[1]
+        cont = ~data.integrality
+        self.vars: list[cp_model.IntVar] = []
+        for j in range(n_cols):
+            if cont[j]:
+                lo = math.floor(data.col_lower[j] * ERROR_SCALE)
+                hi = math.ceil(data.col_upper[j] * ERROR_SCALE)
+                self.vars.append(self.base.new_int_var(lo, hi, f"z{j}"))
+            else:
+                self.vars.append(
+                    self.base.new_int_var(int(data.col_lower[j]), int(data.col_upper[j]), f"x{j}")
+                )
+        csr = data.matrix.tocsr()
+        for i in range(csr.shape[0]):
+            if i == data.length_row:
+                continue
+            cols = csr.indices[csr.indptr[i] : csr.indptr[i + 1]]
+            vals = csr.data[csr.indptr[i] : csr.indptr[i + 1]]
+            self._add_row(cols, vals, data.row_lower[i], data.row_upper[i], cont)
+        self.max_points = instance.n - 1
+
+    def _add_row(
+        self, cols: np.ndarray, vals: np.ndarray, lo: float, hi: float, cont: np.ndarray
+    ) -> None:
+        has_cont = bool(cont[cols].any())
+        if has_cont and not np.all(np.abs(vals[cont[cols]]) == 1.0):
+            raise ValueError("CP-SAT scaling needs error columns with coefficients +-1")
+        scale = ERROR_SCALE if has_cont else 1.0
+        exact = np.all(vals[~cont[cols]] * scale == np.round(vals[~cont[cols]] * scale))
+        if not has_cont and exact and _integral(lo) and _integral(hi):
+            expr = sum(int(v) * self.vars[c] for c, v in zip(cols.tolist(), vals.tolist()))
+            self.base.add_linear_constraint(expr, _int(lo), _int(hi))
+            return
+        for side, bound in ((">=", lo), ("<=", hi)):
+            if not math.isfinite(bound):
+                continue
+            coefs = []
+            for c, v in zip(cols.tolist(), vals.tolist()):
+                if cont[c]:
+                    coefs.append(int(v))
+                else:
+                    coefs.append(math.ceil(v * scale) if side == ">=" else math.floor(v * scale))
+            expr = sum(a * self.vars[c] for c, a in zip(cols.tolist(), coefs))
+            if side == ">=":
+                self.base.add(expr >= math.floor(bound * scale))
+            else:
+                self.base.add(expr <= math.ceil(bound * scale))
+
+    def solve(self, request: SolveRequest) -> MilpSolve:
+        """Solve under ``request`` (see :class:`~uavplan.solvers.backends.base.SolveRequest`)."""
+        data = self.data
+        began = time.perf_counter()
+        deadline = math.inf if request.time_limit is None else began + request.time_limit
+        model = self.base.clone()
+        xs = [model.get_int_var_from_proto_index(j) for j in range(data.n_arcs)]
+        arcs = np.arange(data.n_arcs)
+        if request.fixed_zero is not None:
+            for j in arcs[request.fixed_zero].tolist():
+                model.add(xs[j] == 0)
+        eps_cols = np.flatnonzero(data.corrections[: data.n_arcs]).tolist()
+        if math.isfinite(request.max_corrections):
+            model.add(sum(xs[j] for j in eps_cols) <= math.floor(request.max_corrections + 1e-9))
+        full = request.cost(data)
+        cost = full[: data.n_arcs]
+        arcs_in_path = min(
+            self.max_points,
+            (int(request.max_corrections) + 1) if math.isfinite(request.max_corrections) else self.max_points,
+        )
+        if request.integral:
+            scale, w, slack = 1.0, np.round(cost).astype(np.int64), 0.0
+        else:
+            scale = OBJECTIVE_RANGE / max(float(np.abs(cost).max()), 1e-300)
+            w = np.round(cost * scale).astype(np.int64)
+            slack = 0.5 * arcs_in_path
+        nz = np.flatnonzero(w).tolist()
+        objective = sum(int(w[j]) * xs[j] for j in nz)
+        model.minimize(objective)
+        if math.isfinite(request.max_length):
+            ls = OBJECTIVE_RANGE / max(float(data.arc_length.max()), 1e-300)
+            lw = np.floor(data.arc_length * ls).astype(np.int64)
+            model.add(sum(int(lw[j]) * xs[j] for j in arcs.tolist()) <= math.ceil(request.max_length * ls))
+        if math.isfinite(request.cutoff):
+            model.add(objective <= math.floor(request.cutoff * scale + slack))
+        if request.start is not None:
+            allv = [model.get_int_var_from_proto_index(j) for j in range(data.shape[1])]
+            cont = ~data.integrality
+            for j, (var, val) in enumerate(zip(allv, request.start)):
+                model.add_hint(var, int(round(val * ERROR_SCALE)) if cont[j] else int(round(val)))
+        nodes = 0
+        for _ in range(MAX_NO_GOODS):
+            solver = cp_model.CpSolver()
+            solver.parameters.num_workers = 2
+            solver.parameters.random_seed = 0
+            solver.parameters.relative_gap_limit = 0.0
+            solver.parameters.log_to_stdout = False
+            left = deadline - time.perf_counter()
+            if math.isfinite(left):
+                solver.parameters.max_time_in_seconds = max(left, 0.01)
+            if self.progress is not None:
+                solver.parameters.log_search_progress = True
+                solver.log_callback = lambda line: self.say(f"CP-SAT {line}") if line else None
+            status = solver.solve(model)
+            nodes += int(solver.num_branches)
+            runtime = time.perf_counter() - began
+            if status == cp_model.INFEASIBLE:
+                bound = request.cutoff if math.isfinite(request.cutoff) else math.inf
+                return MilpSolve("infeasible", math.inf, bound, math.inf, nodes, runtime, None)
+            if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
+                if status == cp_model.UNKNOWN:
+                    return MilpSolve(
+                        "time_limit", math.inf, (solver.best_objective_bound - slack) / scale,
+                        math.inf, nodes, runtime, None,
+                    )
+                raise RuntimeError(f"CP-SAT stopped with status {solver.status_name(status)}")
+            chosen = np.array([solver.value(v) for v in xs], dtype=float)
+            rows = data.path_rows(chosen, self.instance.start)
+            try:
+                x = data.solution(self.instance, self.instance.ids_of(rows))
+            except ValueError:
+                used = [j for j in arcs.tolist() if chosen[j] > 0.5]
+                model.add(sum(xs[j] for j in used) <= len(used) - 1)
+                model.clear_hints()
+                continue
+            obj = float(full @ x)
+            bound = (solver.best_objective_bound - slack) / scale
+            if request.integral:
+                bound = math.ceil(bound - 1e-9)
+            tag = "optimal" if status == cp_model.OPTIMAL else "time_limit"
+            return MilpSolve(tag, obj, bound, relative_gap(obj, bound), nodes, runtime, x)
+        raise RuntimeError(f"CP-SAT: {MAX_NO_GOODS} solutions failed the exact re-check")
+
+
+def _integral(value: float) -> bool:
+    return not math.isfinite(value) or float(value).is_integer()
+
+
+def _int(value: float) -> int:
+    if math.isinf(value):
+        return cp_model.INT_MIN if value < 0 else cp_model.INT_MAX
+    return int(value)

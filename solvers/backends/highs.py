@@ -1,0 +1,168 @@
+"""The MILP solved with HiGHS through ``highspy`` (backend ``highs``).
+
+The model is passed once, column-wise (``Highs.passModel``). Each solve changes only the
+objective, the bounds of the ε and length rows and the upper bounds of eliminated arcs.
+Tolerances are tightened so that a reported optimum is one in fact: relative MIP gap 1e-9,
+absolute 1e-6, feasibility 1e-9; one thread and seed 0, so a solve is repeatable.
+
+Cutoff
+    Passed as HiGHS's ``objective_bound``, which HiGHS uses for pruning and reduced-cost
+    fixing; this is what makes a good incumbent pay off.
+
+MIP start
+    Passed with ``setSolution``, *with presolve switched off for that solve*. With presolve on,
+    HiGHS 1.16 can end a solve at a start's value and call it optimal while a shorter path exists
+    (seen on a 42-point instance: 48529.88 m reported, 46971.25 m optimal; the log says "MIP
+    start solution is feasible in the reduced space" and the objective lacks the presolve
+    offset). ``tests/test_backends.py`` keeps that instance as a regression test.
+
+Progress
+    ``cbMipImprovingSolution`` and ``cbMipLogging`` forward one line per new incumbent and per
+    HiGHS log line (about every 5 s) to the progress callable.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import os
+import sys
+import time
+from collections.abc import Iterator
+from typing import Any
+
+import highspy
+import numpy as np
+
+from ...model import Instance
+from ...model.formulation import MilpData
+from .base import Backend, MilpSolve, Progress, SolveRequest, relative_gap
+
+OPTIONS = {
+    "output_flag": False,
+    "mip_rel_gap": 1e-9,
+    "mip_abs_gap": 1e-6,
+    "mip_feasibility_tolerance": 1e-9,
+    "primal_feasibility_tolerance": 1e-9,
+    "random_seed": 0,
+    "threads": 1,
+}
+
+
+@contextlib.contextmanager
+def quiet_stdout() -> Iterator[None]:
+    """Silence the C-level stdout while a solver prints its banner (it would spoil ``--json``)."""
+    sys.stdout.flush()
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):
+        yield
+        return
+    saved = os.dup(fd)
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), fd)
+        yield
+    finally:
+        os.dup2(saved, fd)
+        os.close(saved)
+
+
+class HighsBackend(Backend):
+    """The MILP loaded into one :class:`highspy.Highs` object."""
+
+    name = "highs"
+
+    def __init__(
+        self, instance: Instance, data: MilpData, progress: Progress | None = None
+    ) -> None:
+        super().__init__(instance, data, progress)
+        with quiet_stdout():
+            self.highs = highspy.Highs()
+        for key, value in OPTIONS.items():
+            self.highs.setOptionValue(key, value)
+        self._pass_model()
+        if progress is not None:
+            self.highs.cbMipImprovingSolution.subscribe(self._on_event)
+            self.highs.cbMipLogging.subscribe(self._on_event)
+
+    def _pass_model(self) -> None:
+        data = self.data
+        csc = data.matrix.tocsc()
+        lp = highspy.HighsLp()
+        lp.num_col_, lp.num_row_ = data.shape[1], data.shape[0]
+        lp.col_cost_ = data.length
+        lp.col_lower_, lp.col_upper_ = data.col_lower, data.col_upper
+        inf = highspy.kHighsInf
+        lp.row_lower_ = np.where(np.isfinite(data.row_lower), data.row_lower, -inf)
+        lp.row_upper_ = np.where(np.isfinite(data.row_upper), data.row_upper, inf)
+        lp.a_matrix_.format_ = highspy.MatrixFormat.kColwise
+        lp.a_matrix_.start_ = csc.indptr
+        lp.a_matrix_.index_ = csc.indices
+        lp.a_matrix_.value_ = csc.data
+        lp.integrality_ = [
+            highspy.HighsVarType.kInteger if b else highspy.HighsVarType.kContinuous
+            for b in data.integrality
+        ]
+        self.highs.passModel(lp)
+
+    def _on_event(self, event: Any) -> None:
+        out = event.data_out
+        self.say(
+            f"HiGHS {out.running_time:7.1f} s  incumbent {out.objective_function_value:.6g}  "
+            f"bound {out.mip_dual_bound:.6g}  nodes {out.mip_node_count}"
+        )
+
+    def solve(self, request: SolveRequest) -> MilpSolve:
+        """Solve under ``request`` (see :class:`~uavplan.solvers.backends.base.SolveRequest`)."""
+        h, data = self.highs, self.data
+        inf = highspy.kHighsInf
+        cost = request.cost(data)
+        cols = np.arange(cost.size, dtype=np.int32)
+        h.changeColsCost(cost.size, cols, cost)
+        h.changeRowBounds(data.eps_row, data.row_lower[data.eps_row], _finite(request.max_corrections))
+        h.changeRowBounds(
+            data.length_row, data.row_lower[data.length_row], _finite(request.max_length)
+        )
+        arcs = np.arange(data.n_arcs, dtype=np.int32)
+        upper = data.col_upper[: data.n_arcs].copy()
+        if request.fixed_zero is not None:
+            upper[request.fixed_zero] = 0.0
+        h.changeColsBounds(arcs.size, arcs, data.col_lower[: data.n_arcs], upper)
+        h.setOptionValue("objective_bound", _finite(request.cutoff))
+        h.setOptionValue(
+            "time_limit", inf if request.time_limit is None else max(request.time_limit, 0.01)
+        )
+        h.setOptionValue("presolve", "choose" if request.start is None else "off")
+        if request.start is not None:
+            sol = highspy.HighsSolution()
+            sol.col_value = np.asarray(request.start, dtype=float)
+            sol.value_valid = True
+            h.setSolution(sol)
+        began = time.perf_counter()
+        h.run()
+        runtime = time.perf_counter() - began
+        status = h.getModelStatus()
+        info = h.getInfo()
+        found = info.primal_solution_status == highspy.kSolutionStatusFeasible
+        x = np.asarray(h.getSolution().col_value) if found else None
+        S = highspy.HighsModelStatus
+        if status == S.kOptimal:
+            tag = "optimal"
+        elif status in (S.kInfeasible, S.kObjectiveBound):
+            tag = "infeasible"
+        elif status == S.kTimeLimit:
+            tag = "time_limit"
+        else:
+            raise RuntimeError(f"HiGHS stopped with status {h.modelStatusToString(status)}")
+        obj = float(info.objective_function_value) if found else math.inf
+        bound = float(info.mip_dual_bound) if tag != "infeasible" else math.inf
+        if tag == "infeasible" and math.isfinite(request.cutoff):
+            bound = request.cutoff
+        h.clearSolver()
+        return MilpSolve(tag, obj, bound, relative_gap(obj, bound), int(info.mip_node_count), runtime, x)
+
+
+def _finite(value: float) -> float:
+    """HiGHS's infinity for an infinite bound."""
+    return highspy.kHighsInf if math.isinf(value) else float(value)
