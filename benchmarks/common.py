@@ -21,7 +21,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-PACKAGES = ("uavplan", "highspy", "numpy", "scipy", "pandas")
+PACKAGES = ("uavplan", "highspy", "ortools", "cvxpy", "numpy", "scipy", "pandas")
 
 
 def _peak_mib() -> float:

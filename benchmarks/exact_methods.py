@@ -21,6 +21,9 @@ from common import baseline_mib, in_fresh_process, report
 
 TARGET = 300.0
 
+OPTIONS = {"milp": {"formulation": "big-m", "start": "none", "warm": "off"}}
+"""The MILP as #2 measured it: big-M, cold, no incumbents (``benchmarks/milp.py`` has the rest)."""
+
 
 def front_job(name: str, method: str, repeat: int) -> dict[str, Any]:
     import uavplan
@@ -29,7 +32,7 @@ def front_job(name: str, method: str, repeat: int) -> dict[str, Any]:
     for _ in range(repeat):
         inst = uavplan.load(name)  # a fresh instance: arcs and bounds are rebuilt every time
         began = time.perf_counter()
-        result = uavplan.solve(inst, method=method)
+        result = uavplan.solve(inst, method=method, **OPTIONS.get(method, {}))
         times.append(time.perf_counter() - began)
     assert result is not None
     return {

@@ -25,13 +25,16 @@ from typing import Any
 import pandas as pd
 from common import baseline_mib, growth_exponent, in_fresh_process, report
 
+OPTIONS = {"milp": {"formulation": "big-m", "start": "none", "warm": "off"}}
+"""The MILP as the core release measured it: big-M, cold (``milp.py`` compares the others)."""
+
 
 def solve_job(area: float, seed: int, method: str, limit: float | None) -> dict[str, Any]:
     import uavplan
 
     inst = uavplan.generate(area, seed=seed)
     began = time.perf_counter()
-    result = uavplan.solve(inst, method=method, time_limit=limit)
+    result = uavplan.solve(inst, method=method, time_limit=limit, **OPTIONS.get(method, {}))
     front = result.front
     return {
         "runtime_s": time.perf_counter() - began,

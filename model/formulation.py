@@ -241,11 +241,7 @@ class MilpData:
             through = arcs.distance_from_start[t] + self.arc_length + arcs.distance_to_end[h]
             out |= through > loosen(max_length)
         if math.isfinite(max_corrections):
-            via = (
-                arcs.corrections_from_start[t]
-                + (h != instance.end)
-                + arcs.corrections_to_end[h]
-            )
+            via = arcs.corrections_from_start[t] + (h != instance.end) + arcs.corrections_to_end[h]
             out |= via > max_corrections + 0.5
         return out
 

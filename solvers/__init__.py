@@ -1,7 +1,7 @@
 """How the problem is solved exactly: label-setting, the MILP on four backends, certification."""
 
-from .front import METHODS, OBJECTIVES, CertificationError, same_length, solve
 from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
+from .front import METHODS, OBJECTIVES, CertificationError, same_length, solve
 from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
 from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
 from .result import CheckerRejected, FrontPoint, Result, Status, certified_point

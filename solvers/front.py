@@ -17,7 +17,6 @@ is through the independent checker, before it is reported.
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable
 from typing import Any
@@ -25,7 +24,7 @@ from typing import Any
 from ..model import Instance, reachability_issue
 from .labeling import label_front
 from .milp import eq14_weights, milp_front
-from .result import FrontPoint, Result, Status, certified_point
+from .result import Result, Status, certified_point
 
 OBJECTIVES = ("pareto", "min-corrections", "min-length", "weighted")
 METHODS = ("label", "milp", "certify")

@@ -30,9 +30,9 @@ Incumbents (warm starts and bounds)
     is used according to ``warm``:
 
     * ``cutoff`` -- ask only for strictly better solutions: objective cutoff just below the
-      incumbent (by 1e-9 relative + 1e-6 m, or by one correction), and arcs eliminated by the
-      bounds of :meth:`MilpData.removable` against it. An ``infeasible`` answer proves the
-      incumbent optimal. No MIP start is passed (it would violate the cutoff).
+      incumbent (by half of 1e-9 relative + 1e-6 m, or by one correction), and arcs eliminated
+      by the bounds of :meth:`MilpData.removable` against it. An ``infeasible`` answer proves
+      the incumbent optimal. No MIP start is passed (it would violate the cutoff).
     * ``hint`` -- the incumbent as a MIP start (where the backend honours it) with a cutoff just
       above its value, and the same elimination.
     * ``off`` -- nothing: every solve starts cold (the baseline of #2).
@@ -122,7 +122,10 @@ class MilpRun:
     deadline
         ``time.perf_counter()`` value at which every solve stops.
     say
-        Receives progress lines.
+        Receives one progress line per solve.
+    solver_log
+        Receives the solver's own progress lines (``None``: the solver stays silent, and runs
+        without callbacks).
     """
 
     def __init__(
@@ -134,6 +137,7 @@ class MilpRun:
         warm: str,
         deadline: float,
         say: Callable[[str], None],
+        solver_log: Callable[[str], None] | None = None,
     ) -> None:
         if start not in STARTS:
             raise ValueError(f"unknown start {start!r} (expected one of {', '.join(STARTS)})")
@@ -143,7 +147,7 @@ class MilpRun:
         self.backend_name, self.formulation = backend, formulation
         began = time.perf_counter()
         self.data = build_milp(instance, formulation)
-        self.backend = make_backend(backend, instance, self.data, say)
+        self.backend = make_backend(backend, instance, self.data, solver_log)
         self.build_seconds = time.perf_counter() - began
         self.known: list[_Known] = []
         self.solves: list[dict[str, Any]] = []
@@ -167,9 +171,7 @@ class MilpRun:
         self, weights: tuple[float, float], max_corrections: float, max_length: float
     ) -> _Known | None:
         """The incumbent with the least objective within the bounds (fewer corrections on ties)."""
-        ok = [
-            p for p in self.known if p.corrections <= max_corrections and p.length <= max_length
-        ]
+        ok = [p for p in self.known if p.corrections <= max_corrections and p.length <= max_length]
         if not ok:
             return None
         return min(ok, key=lambda p: (_value(weights, p), p.corrections, p.length))
@@ -192,7 +194,9 @@ class MilpRun:
         if inc is not None and self.warm != "off":
             value = _value(weights, inc)
             if self.warm == "cutoff":
-                cutoff = value - 0.5 if integral else value - (1e-9 * abs(value) + 1e-6 * weights[0])
+                cutoff = (
+                    value - 0.5 if integral else value - (1e-9 * abs(value) + 1e-6 * weights[0])
+                )
             else:
                 cutoff = value + 0.5 if integral else loosen(value)
                 if self.backend.honours_start:
@@ -217,9 +221,11 @@ class MilpRun:
         if s.status == "infeasible" and best is None:
             return None, math.inf, "infeasible"
         bound = s.bound if s.status != "infeasible" else cutoff
+        if s.status == "time_limit" and not bound < math.inf:
+            bound = -math.inf  # no dual bound yet
         if inc is not None and self.warm != "off":
             bound = min(bound, _value(weights, inc))
-        if integral:
+        if integral and math.isfinite(bound):
             bound = math.ceil(bound - 1e-9)
         assert best is not None or s.status == "time_limit"
         if best is None:
@@ -239,7 +245,10 @@ class MilpRun:
         t, h = data.arc_tail, data.arc_head
         length_lb = arcs.distance_from_start[t] + data.arc_length + arcs.distance_to_end[h]
         corr_lb = arcs.corrections_from_start[t] + (h != inst.end) + arcs.corrections_to_end[h]
-        value_lb = weights[0] * length_lb + weights[1] * corr_lb
+        value_lb = np.zeros(data.n_arcs)
+        for w, lb in zip(weights, (length_lb, corr_lb)):
+            if w:  # an unreachable arc has an infinite bound, and 0 * inf is not 0
+                value_lb = value_lb + w * lb
         slack = 0.25 if weights[0] == 0.0 else 1e-9 * abs(cutoff) + 1e-6 * weights[0]
         out = value_lb > cutoff + slack
         out |= data.removable(inst, max_length, max_corrections)
@@ -307,7 +316,7 @@ def milp_front(
     began = time.perf_counter()
     deadline = math.inf if time_limit is None else began + time_limit
     say = progress or (lambda _msg: None)
-    run = MilpRun(instance, backend, formulation, start, warm, deadline, say)
+    run = MilpRun(instance, backend, formulation, start, warm, deadline, say, progress)
     chain = float(instance.arcs.distance_to_end[instance.start])
     method = "milp"
 
@@ -328,8 +337,14 @@ def milp_front(
             "columns": run.data.shape[1],
         }
         return Result(
-            instance.name, method, objective, points, status, time.perf_counter() - began,
-            reason=reason, stats=stats,
+            instance.name,
+            method,
+            objective,
+            points,
+            status,
+            time.perf_counter() - began,
+            reason=reason,
+            stats=stats,
         )
 
     if objective == "weighted":
@@ -338,17 +353,24 @@ def milp_front(
         w = eq14_weights(instance, preference)
         p, bound, status = run.minimise("weighted", w)
         if status == "infeasible":
-            return done([], Status.INFEASIBLE, f"{backend} proved that no path satisfies the error limits")
+            return done(
+                [], Status.INFEASIBLE, f"{backend} proved that no path satisfies the error limits"
+            )
         if p is None:
             return done([], Status.TIME_LIMIT, "time limit reached before any path was found")
         proved = status == "optimal"
         pt = point(p, proved, p.length if proved else chain)
-        return done([pt], Status.OPTIMAL if proved else Status.TIME_LIMIT,
-                    None if proved else "time limit reached before the weighted optimum was proved")
+        return done(
+            [pt],
+            Status.OPTIMAL if proved else Status.TIME_LIMIT,
+            None if proved else "time limit reached before the weighted optimum was proved",
+        )
 
     first, _, status = run.minimise("corrections", CORRECTIONS)
     if status == "infeasible":
-        return done([], Status.INFEASIBLE, f"{backend} proved that no path satisfies the error limits")
+        return done(
+            [], Status.INFEASIBLE, f"{backend} proved that no path satisfies the error limits"
+        )
     if status != "optimal":
         return done(
             [point(first, False, chain)] if first is not None else [],

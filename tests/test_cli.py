@@ -239,3 +239,46 @@ def test_a_method_bug_exits_3(monkeypatch, capsys):
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.count("\n") == 1
     assert "internal error" in captured.err
+
+
+@pytest.mark.parametrize("backend", ["ortools-scip", "ortools-cpsat", "cvxpy"])
+def test_milp_backend_flags_reach_the_solver(backend, tmp_path):
+    """--backend and --formulation select the MILP that proves data set 2's front."""
+    out = run(
+        "solve",
+        "dataset2",
+        "--method",
+        "milp",
+        "--backend",
+        backend,
+        "--formulation",
+        "big-m",
+        "--json",
+        "--quiet",
+        cwd=tmp_path,
+    )
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout)
+    assert data["stats"]["backend"] == backend and data["stats"]["formulation"] == "big-m"
+    assert [p["corrections"] for p in data["front"]] == [12]
+
+
+def test_weighted_objective_needs_a_preference(tmp_path):
+    """--objective weighted without α in (0, 1), or α without it, is a one-line usage error."""
+    for extra in ([], ["--preference", "1"]):
+        out = run("solve", "dataset2", "--objective", "weighted", *extra, cwd=tmp_path)
+        assert out.returncode == 2 and out.stderr.count("\n") == 1 and "--preference" in out.stderr
+    out = run("solve", "dataset2", "--preference", "0.5", cwd=tmp_path)
+    assert out.returncode == 2 and "--preference" in out.stderr
+    out = run(
+        "solve",
+        "dataset1",
+        "--objective",
+        "weighted",
+        "--preference",
+        "0.99",
+        "--json",
+        cwd=tmp_path,
+    )
+    assert out.returncode == 0
+    assert [p["corrections"] for p in json.loads(out.stdout)["front"]] == [9]

@@ -40,7 +40,8 @@ def test_known_front(method, name, request):
     for point in result.front:
         assert point.status is Status.OPTIMAL
         assert check(inst, point.path).feasible
-        assert_allclose(point.bound, point.length, rtol=1e-9)
+        # proved to the solvers' gap: 1e-9 relative (HiGHS measures it on its own objective)
+        assert 0 <= point.length - point.bound <= 2e-9 * point.length + 1e-6
 
 
 def test_label_paths_are_the_known_ones(dataset1, dataset2):

@@ -4,23 +4,15 @@ import numpy as np
 import pytest
 
 from uavplan.model import check
-from uavplan.model.formulation import build_milp
-from uavplan.solvers import HighsMilp
+from uavplan.model.formulation import FORMULATIONS, build_milp
+from uavplan.solvers import SolveRequest, make_backend
 
 from conftest import random_instance
 
 
 def solution_vector(inst, data, ids):
-    """The column vector of a path: its arcs, and the checker's arrival errors."""
-    x = np.zeros(data.shape[1])
-    arc = {
-        (t, h): c for c, (t, h) in enumerate(zip(data.arc_tail.tolist(), data.arc_head.tolist()))
-    }
-    rows = [inst.row_of(p) for p in ids]
-    for (a, b), leg in zip(zip(rows, rows[1:]), check(inst, ids).legs):
-        x[arc[(a, b)]] = 1.0
-        x[data.p_col[b]], x[data.q_col[b]] = leg.v, leg.h
-    return x
+    """The column vector of a path: its arcs and its true errors."""
+    return data.solution(inst, ids)
 
 
 def satisfied(data, x, tol=1e-9):
@@ -65,13 +57,47 @@ def test_big_m_rows_are_void_for_unused_arcs(dataset2):
     assert np.all(ax[error_rows] >= data.row_lower[error_rows] - 1e-12)
 
 
+@pytest.mark.parametrize("formulation", FORMULATIONS)
+def test_every_formulation_accepts_a_feasible_path(dataset1, formulation):
+    """The arcs and true errors of a checked path satisfy every row of both formulations."""
+    data = build_milp(dataset1, formulation)
+    path = [0, 503, 200, 80, 237, 170, 278, 369, 214, 397, 612]
+    x = data.solution(dataset1, path)
+    assert satisfied(data, x)
+    assert data.corrections @ x == 9
+
+
+def test_arc_flow_residual_below_the_truth_breaks_a_row(dataset1):
+    """Understating one carried residual by 1e-3 units violates the arc-flow residual rows."""
+    data = build_milp(dataset1, "arc-flow")
+    path = [0, 503, 294, 91, 607, 540, 250, 340, 277, 612]
+    x = data.solution(dataset1, path)
+    used = np.flatnonzero(x[: data.n_arcs] > 0.5)
+    cols = [data.y_col[a] for a in used if data.y_col[a] >= 0 and x[data.y_col[a]] > 1e-3]
+    x[cols[0]] -= 1e-3
+    assert not satisfied(data, x)
+
+
+def test_elimination_keeps_every_path_within_the_bounds(dataset1):
+    """Arcs removed against a length and a correction bound are never on a path within them."""
+    data = build_milp(dataset1, "arc-flow")
+    for path, k, length in (
+        ([0, 503, 294, 91, 607, 540, 250, 340, 277, 612], 8, 104861.06498202526),
+        ([0, 503, 200, 80, 237, 170, 278, 369, 214, 397, 612], 9, 103516.88621112604),
+    ):
+        x = data.solution(dataset1, path)
+        removed = data.removable(dataset1, max_length=length, max_corrections=k)
+        assert removed.sum() > data.n_arcs // 2
+        assert not np.any(removed & (x[: data.n_arcs] > 0.5))
+
+
 def test_same_result_twice():
     """Solving the same model twice gives the same path and length (seeded, one thread)."""
     inst = random_instance(2)
-    a = HighsMilp(inst).solve("length", max_corrections=3)
-    b = HighsMilp(inst).solve("length", max_corrections=3)
+    data = build_milp(inst, "big-m")
+    req = SolveRequest(weights=(1.0, 0.0), max_corrections=3)
+    a = make_backend("highs", inst, data).solve(req)
+    b = make_backend("highs", inst, data).solve(req)
     assert a.status == b.status == "optimal"
     assert a.objective == b.objective
-    np.testing.assert_array_equal(
-        a.x[: HighsMilp(inst).data.n_arcs] > 0.5, b.x[: HighsMilp(inst).data.n_arcs] > 0.5
-    )
+    np.testing.assert_array_equal(a.x[: data.n_arcs] > 0.5, b.x[: data.n_arcs] > 0.5)

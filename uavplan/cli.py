@@ -26,11 +26,15 @@ from .model import (
     load,
     write_instance,
 )
+from .model.formulation import FORMULATIONS
 from .model.generator import CONTEST_DENSITY, CONTEST_UNRELIABLE_SHARE
 from .model.io import REQUIRED_PARAMETERS
 from .solvers import (
+    BACKENDS,
     METHODS,
     OBJECTIVES,
+    STARTS,
+    WARM,
     CertificationError,
     CheckerRejected,
     Status,
@@ -74,10 +78,44 @@ def build_parser() -> argparse.ArgumentParser:
         "--method",
         choices=METHODS,
         default="label",
-        help="label: label-setting; milp: big-M MILP on HiGHS; certify: both, "
+        help="label: label-setting; milp: the MILP on --backend; certify: both, "
         "which must agree (default: label)",
     )
-    s.add_argument("--objective", choices=OBJECTIVES, default="pareto")
+    s.add_argument(
+        "--objective",
+        choices=OBJECTIVES,
+        default="pareto",
+        help="pareto: the whole front (ε-constraint); min-corrections / min-length: the two "
+        "lexicographic orders; weighted: Eq. 14 with --preference (default: pareto)",
+    )
+    s.add_argument(
+        "--preference",
+        type=float,
+        metavar="ALPHA",
+        help="preference α in (0, 1) of the weighted objective (Eq. 14): weight of the length",
+    )
+    mip = s.add_argument_group("MILP options")
+    mip.add_argument("--backend", choices=BACKENDS, default="highs", help="(default: highs)")
+    mip.add_argument(
+        "--formulation",
+        choices=FORMULATIONS,
+        default="arc-flow",
+        help="big-m: the paper's model; arc-flow: strengthened (default: arc-flow)",
+    )
+    mip.add_argument(
+        "--start",
+        choices=STARTS,
+        default="greedy",
+        help="first incumbents: none, greedy (width-1 beam) or label (label-setting; not with "
+        "certify) (default: greedy)",
+    )
+    mip.add_argument(
+        "--warm",
+        choices=WARM,
+        default="cutoff",
+        help="how incumbents are used: cutoff (strict cutoff + arc elimination), hint (MIP "
+        "start + cutoff + elimination) or off (default: cutoff)",
+    )
     stop = s.add_argument_group("stopping criteria")
     stop.add_argument("--time-limit", type=float, metavar="S", help="wall-clock seconds")
     s.add_argument("--json", action="store_true", help="print one JSON object on stdout")
@@ -179,6 +217,15 @@ def _json(obj: dict[str, Any]) -> str:
 def _solve(args: argparse.Namespace) -> int:
     if args.time_limit is not None and not (args.time_limit > 0 and math.isfinite(args.time_limit)):
         raise UsageError("--time-limit: must be a positive number of seconds")
+    if args.objective == "weighted":
+        if args.preference is None or not 0.0 < args.preference < 1.0:
+            raise UsageError(
+                "--preference: the weighted objective needs α strictly between 0 and 1"
+            )
+    elif args.preference is not None:
+        raise UsageError("--preference: only used with --objective weighted")
+    if args.method == "certify" and args.start == "label":
+        raise UsageError("--start: certify keeps the MILP independent of label-setting; use greedy")
     if args.plot:
         _writable(args.plot, ".png")
     instance = _instance(args)
@@ -194,6 +241,11 @@ def _solve(args: argparse.Namespace) -> int:
         objective=args.objective,
         time_limit=args.time_limit,
         progress=progress,
+        backend=args.backend,
+        formulation=args.formulation,
+        start=args.start,
+        warm=args.warm,
+        preference=args.preference,
     )
     if args.plot and result.front:
         from .plotting import plot_paths

@@ -125,7 +125,9 @@ class CpSatBackend(Backend):
         cost = full[: data.n_arcs]
         arcs_in_path = min(
             self.max_points,
-            (int(request.max_corrections) + 1) if math.isfinite(request.max_corrections) else self.max_points,
+            (int(request.max_corrections) + 1)
+            if math.isfinite(request.max_corrections)
+            else self.max_points,
         )
         if request.integral:
             scale, w, slack = 1.0, np.round(cost).astype(np.int64), 0.0
@@ -139,7 +141,9 @@ class CpSatBackend(Backend):
         if math.isfinite(request.max_length):
             ls = OBJECTIVE_RANGE / max(float(data.arc_length.max()), 1e-300)
             lw = np.floor(data.arc_length * ls).astype(np.int64)
-            model.add(sum(int(lw[j]) * xs[j] for j in arcs.tolist()) <= math.ceil(request.max_length * ls))
+            model.add(
+                sum(int(lw[j]) * xs[j] for j in arcs.tolist()) <= math.ceil(request.max_length * ls)
+            )
         if math.isfinite(request.cutoff):
             model.add(objective <= math.floor(request.cutoff * scale + slack))
         if request.start is not None:
@@ -169,8 +173,13 @@ class CpSatBackend(Backend):
             if status not in (cp_model.OPTIMAL, cp_model.FEASIBLE):
                 if status == cp_model.UNKNOWN:
                     return MilpSolve(
-                        "time_limit", math.inf, (solver.best_objective_bound - slack) / scale,
-                        math.inf, nodes, runtime, None,
+                        "time_limit",
+                        math.inf,
+                        (solver.best_objective_bound - slack) / scale,
+                        math.inf,
+                        nodes,
+                        runtime,
+                        None,
                     )
                 raise RuntimeError(f"CP-SAT stopped with status {solver.status_name(status)}")
             chosen = np.array([solver.value(v) for v in xs], dtype=float)

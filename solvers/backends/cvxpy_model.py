@@ -52,8 +52,11 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
+from typing import Any
 
 import cvxpy as cp
+import highspy
 import numpy as np
 import scipy.sparse as sp
 
@@ -128,8 +131,9 @@ class Eq13:
         x = np.zeros(data.shape[1])
         x[: data.n_arcs] = self.eta.value
         rows = np.flatnonzero(data.p_col >= 0)
-        x[data.p_col[rows]] = self.a.value[rows]
-        x[data.q_col[rows]] = self.b.value[rows]
+        a, b = np.asarray(self.a.value), np.asarray(self.b.value)
+        x[data.p_col[rows]] = a[rows]
+        x[data.q_col[rows]] = b[rows]
         return x
 
 
@@ -211,13 +215,17 @@ class CvxpyBackend(Backend):
         if request.time_limit is not None:
             opts["time_limit"] = max(request.time_limit, 0.01)
         began = time.perf_counter()
-        with quiet_stdout():
+        with quiet_stdout(), warnings.catch_warnings():
+            # a time limit is reported through the status; cvxpy also warns about it
+            warnings.simplefilter("ignore", UserWarning)
             model.problem.solve(solver=cp.HIGHS, warm_start=False, verbose=False, **opts)
         runtime = time.perf_counter() - began
         status = model.problem.status
-        info = model.problem.solver_stats.extra_stats
-        has = model.eta.value is not None and status in (
-            cp.OPTIMAL, cp.OPTIMAL_INACCURATE, cp.USER_LIMIT
+        info: Any = model.problem.solver_stats.extra_stats  # highspy's HighsInfo
+        has = (
+            model.eta.value is not None
+            and info is not None
+            and info.primal_solution_status == highspy.kSolutionStatusFeasible
         )
         x = model.columns(data) if has else None
         obj = float(request.cost(data) @ x) if x is not None else math.inf

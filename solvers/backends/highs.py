@@ -16,6 +16,12 @@ MIP start
     start solution is feasible in the reduced space" and the objective lacks the presolve
     offset). ``tests/test_backends.py`` keeps that instance as a regression test.
 
+LP solver
+    For the arc-flow formulation the MIP's LPs are solved by the interior-point method
+    (``mip_lp_solver = "ipm"``): on data set 1 the fewest-corrections solve, nearly all root
+    LP, takes 15.8 s instead of 23.6 s with the dual simplex (whole front 23.7 s against 33.1 s,
+    same run conditions). The big-M form keeps HiGHS's default, which it was measured with.
+
 Progress
     ``cbMipImprovingSolution`` and ``cbMipLogging`` forward one line per new incumbent and per
     HiGHS log line (about every 5 s) to the progress callable.
@@ -81,6 +87,8 @@ class HighsBackend(Backend):
             self.highs = highspy.Highs()
         for key, value in OPTIONS.items():
             self.highs.setOptionValue(key, value)
+        if data.formulation == "arc-flow":
+            self.highs.setOptionValue("mip_lp_solver", "ipm")
         self._pass_model()
         if progress is not None:
             self.highs.cbMipImprovingSolution.subscribe(self._on_event)
@@ -120,7 +128,9 @@ class HighsBackend(Backend):
         cost = request.cost(data)
         cols = np.arange(cost.size, dtype=np.int32)
         h.changeColsCost(cost.size, cols, cost)
-        h.changeRowBounds(data.eps_row, data.row_lower[data.eps_row], _finite(request.max_corrections))
+        h.changeRowBounds(
+            data.eps_row, data.row_lower[data.eps_row], _finite(request.max_corrections)
+        )
         h.changeRowBounds(
             data.length_row, data.row_lower[data.length_row], _finite(request.max_length)
         )
@@ -160,7 +170,9 @@ class HighsBackend(Backend):
         if tag == "infeasible" and math.isfinite(request.cutoff):
             bound = request.cutoff
         h.clearSolver()
-        return MilpSolve(tag, obj, bound, relative_gap(obj, bound), int(info.mip_node_count), runtime, x)
+        return MilpSolve(
+            tag, obj, bound, relative_gap(obj, bound), int(info.mip_node_count), runtime, x
+        )
 
 
 def _finite(value: float) -> float:

@@ -8,8 +8,8 @@ bounds and the eliminated arcs' upper bounds on the :class:`mathopt.Model` and c
 
 Cutoff: a row ``objective <= cutoff`` added for the solve and deleted after it. (MathOpt's own
 ``cutoff_limit`` cannot be used: when SCIP stops on it, OR-Tools 9.15's Python layer fails to
-parse the termination, ``ValueError: 12 is not a valid Limit``.) MIP start: a MathOpt ``SolutionHint`` with every column.
-Progress: SCIP's log lines through ``msg_cb``.
+parse the termination, ``ValueError: 12 is not a valid Limit``.) MIP start: a MathOpt
+``SolutionHint`` with every column. Progress: SCIP's log lines through ``msg_cb``.
 """
 
 from __future__ import annotations
@@ -103,13 +103,18 @@ class ScipBackend(Backend):
             model_params = mathopt.ModelSolveParameters(solution_hints=[hint])
         msg_cb = None
         if self.progress is not None:
+
             def msg_cb(lines: list[str]) -> None:
                 for line in lines:
                     if line.strip():
                         self.say(f"SCIP {line.rstrip()}")
+
         began = time.perf_counter()
         result = mathopt.solve(
-            model, mathopt.SolverType.GSCIP, params=params, model_params=model_params,
+            model,
+            mathopt.SolverType.GSCIP,
+            params=params,
+            model_params=model_params,
             msg_cb=msg_cb,
         )
         runtime = time.perf_counter() - began
