@@ -194,9 +194,9 @@ class MilpRun:
         if inc is not None and self.warm != "off":
             value = _value(weights, inc)
             if self.warm == "cutoff":
-                cutoff = (
-                    value - 0.5 if integral else value - (1e-9 * abs(value) + 1e-6 * weights[0])
-                )
+                # half the package's tolerance below the incumbent: an "infeasible" answer
+                # then proves it optimal to within that tolerance
+                cutoff = value - 0.5 if integral else value - 0.5 * _tol(value, weights)
             else:
                 cutoff = value + 0.5 if integral else loosen(value)
                 if self.backend.honours_start:
