@@ -23,8 +23,8 @@ How the real-valued model becomes an integer one, and why the answer stays exact
       The corrections objective is integral and is kept exactly.
 
 Cutoff: a row ``objective <= cutoff`` (rounded the relaxing way). MIP start: ``add_hint`` on
-every column. Two workers (the machine's cores), seed 0. Progress: CP-SAT's search log through
-``log_callback``.
+every column. Two workers (the machine's cores), seed 0. Progress: the search-progress lines
+of CP-SAT's log (new solutions and bounds) through ``log_callback``.
 """
 
 from __future__ import annotations
@@ -107,6 +107,10 @@ class CpSatBackend(Backend):
             else:
                 self.base.add(expr <= math.ceil(bound * scale))
 
+    def _on_log(self, line: str) -> None:
+        if _progress_line(line):
+            self.say(f"CP-SAT {line.strip()}")
+
     def solve(self, request: SolveRequest) -> MilpSolve:
         """Solve under ``request`` (see :class:`~uavplan.solvers.backends.base.SolveRequest`)."""
         data = self.data
@@ -163,7 +167,7 @@ class CpSatBackend(Backend):
                 solver.parameters.max_time_in_seconds = max(left, 0.01)
             if self.progress is not None:
                 solver.parameters.log_search_progress = True
-                solver.log_callback = lambda line: self.say(f"CP-SAT {line}") if line else None
+                solver.log_callback = self._on_log
             status = solver.solve(model)
             nodes += int(solver.num_branches)
             runtime = time.perf_counter() - began
@@ -198,6 +202,13 @@ class CpSatBackend(Backend):
             tag = "optimal" if status == cp_model.OPTIMAL else "time_limit"
             return MilpSolve(tag, obj, bound, relative_gap(obj, bound), nodes, runtime, x)
         raise RuntimeError(f"CP-SAT: {MAX_NO_GOODS} solutions failed the exact re-check")
+
+
+def _progress_line(line: str) -> bool:
+    """Whether a CP-SAT log line reports search progress (new solution, bound, end)."""
+    return line.startswith(("#Bound", "#Done", "#Model")) or (
+        line.startswith("#") and "best:" in line
+    )
 
 
 def _integral(value: float) -> bool:
