@@ -19,7 +19,9 @@ How the real-valued model becomes an integer one, and why the answer stays exact
       points), every path's scaled objective is within :math:`A / 2` of :math:`S_c` times its
       true value, so the reported bound is CP-SAT's bound less :math:`A / (2 S_c)` -- a valid
       bound on the true optimum -- and the returned path is within :math:`A / S_c` of optimal
-      (about :math:`10^{-8}` m on data set 1, far below the 1e-6 m tolerance of the package).
+      (on data set 1, where :math:`S_c` is about :math:`4 \cdot 10^7` per metre, at most
+      :math:`2.5 \cdot 10^{-7}` m with an ε bound of 9 and :math:`1.5 \cdot 10^{-5}` m with none,
+      against the package's length tolerance of 1e-9 relative, 1e-4 m there).
       The corrections objective is integral and is kept exactly.
 
 Cutoff: a row ``objective <= cutoff`` (rounded the relaxing way). MIP start: ``add_hint`` on
