@@ -278,10 +278,20 @@ class MilpRun:
         }
         self.solves.append(entry)
         cap = "" if math.isinf(max_corrections) else f" <= {max_corrections:g} corrections"
+        if s.status == "infeasible" and inc is not None and self.warm != "off":
+            outcome = f"nothing beats the incumbent {_value_text(what, inc)}, which is optimal"
+        else:
+            outcome = f"{s.status}, {s.objective:.6g} (bound {s.bound:.6g})"
         self.say(
-            f"  {self.backend_name} ({self.formulation}) min {what}{cap}: {s.status}, "
-            f"{s.objective:.6g} (bound {s.bound:.6g}) in {s.runtime:.1f} s"
+            f"  {self.backend_name} ({self.formulation}) min {what}{cap}: {outcome} "
+            f"in {s.runtime:.1f} s"
         )
+
+
+def _value_text(what: str, p: _Known) -> str:
+    if what == "corrections":
+        return f"({p.corrections} corrections)"
+    return f"({p.corrections} corrections, {p.length:.6g} m)"
 
 
 def _value(weights: tuple[float, float], p: _Known) -> float:
