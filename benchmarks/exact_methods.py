@@ -22,7 +22,7 @@ from common import baseline_mib, in_fresh_process, report
 TARGET = 300.0
 
 OPTIONS = {"milp": {"formulation": "big-m", "start": "none", "warm": "off"}}
-"""The MILP as #2 measured it: big-M, cold, no incumbents (``benchmarks/milp.py`` has the rest)."""
+"""The MILP this table is about: big-M, cold, no incumbents (``milp.py`` has the rest)."""
 
 
 def front_job(name: str, method: str, repeat: int) -> dict[str, Any]:

@@ -3,7 +3,7 @@ on HiGHS, measured in one run.
 
 Claim: the arc-flow formulation on HiGHS, with its incumbent cutoffs and arc elimination,
 certifies data set 1's front at least 5 times faster than the big-M formulation on HiGHS
-(cold, as in the core release). Each configuration runs in a fresh process: build the model,
+(cold, no incumbents). Each configuration runs in a fresh process: build the model,
 get the first incumbents (``start``), run the ε-constraint sweep. Every front is compared with
 label-setting's. ``point s`` lists, per front point, the time of the solves that proved it
 (the fewest-corrections solve is charged to the first point, the shortest-length solve to the

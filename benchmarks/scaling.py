@@ -26,7 +26,7 @@ import pandas as pd
 from common import baseline_mib, growth_exponent, in_fresh_process, report
 
 OPTIONS = {"milp": {"formulation": "big-m", "start": "none", "warm": "off"}}
-"""The MILP as the core release measured it: big-M, cold (``milp.py`` compares the others)."""
+"""The MILP this table was measured with: big-M, cold (``milp.py`` compares the others)."""
 
 
 def solve_job(area: float, seed: int, method: str, limit: float | None) -> dict[str, Any]:

@@ -35,7 +35,7 @@ Incumbents (warm starts and bounds)
       the incumbent optimal. No MIP start is passed (it would violate the cutoff).
     * ``hint`` -- the incumbent as a MIP start (where the backend honours it) with a cutoff just
       above its value, and the same elimination.
-    * ``off`` -- nothing: every solve starts cold (the baseline of #2).
+    * ``off`` -- nothing: every solve starts cold (the big-M baseline of the benchmarks).
 
 Every returned path goes through :func:`~uavplan.solvers.result.certified_point`.
 """
