@@ -15,6 +15,7 @@ from uavplan.model.formulation import FORMULATIONS, build_milp
 from uavplan.solvers import (
     BACKENDS,
     SolveRequest,
+    enumerate_paths,
     eq14_weights,
     label_front,
     make_backend,
@@ -89,17 +90,16 @@ def test_warm_start_from_the_optimum_returns_it(backend, formulation):
 
 
 @pytest.mark.parametrize("formulation", FORMULATIONS)
-def test_highs_mip_start_does_not_end_at_the_start(formulation):
-    """A suboptimal MIP start on HiGHS still yields the optimum (the 1.16 presolve defect)."""
-    inst = random_instance(9)
+@pytest.mark.parametrize("seed", [1, 4, 9])
+def test_highs_mip_start_does_not_end_at_the_start(formulation, seed):
+    """A MIP start more than 5 % above the optimum still yields the optimum on HiGHS."""
+    inst = random_instance(seed)
     data = build_milp(inst, formulation)
-    fast = [p for p in label_front(inst).points]
-    k, best, _ = fast[-1]
-    worse = max((p for p in label_front(inst, max_corrections=k + 2).points), key=lambda p: p[1])
-    start = data.solution(inst, inst.ids_of(worse[2]))
-    s = make_backend("highs", inst, data).solve(
-        SolveRequest(weights=(1.0, 0.0), start=start, cutoff=math.inf)
-    )
+    best = label_front(inst).points[-1][1]
+    rows, worst = max(enumerate_paths(inst, best * 1.1), key=lambda p: p[1])
+    assert worst > best * 1.05  # the start is far from optimal
+    start = data.solution(inst, inst.ids_of(rows))
+    s = make_backend("highs", inst, data).solve(SolveRequest(weights=(1.0, 0.0), start=start))
     assert s.status == "optimal"
     assert s.objective == pytest.approx(best, rel=1e-9)
 

@@ -14,7 +14,7 @@ MIP start
     HiGHS 1.16 can end a solve at a start's value and call it optimal while a shorter path exists
     (seen on a 42-point instance: 48529.88 m reported, 46971.25 m optimal; the log says "MIP
     start solution is feasible in the reduced space" and the objective lacks the presolve
-    offset). ``tests/test_backends.py`` keeps that instance as a regression test.
+    offset). ``tests/test_backends.py`` checks that far-from-optimal starts still give the optimum.
 
 LP solver
     For the arc-flow formulation the MIP's LPs are solved by the interior-point method
