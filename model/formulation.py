@@ -229,21 +229,40 @@ class MilpData:
                 x[self.y_col[col]] = leg.h if vertical else leg.v
         return x
 
+    def arc_bounds(self, instance: Instance) -> tuple[np.ndarray, np.ndarray]:
+        r"""Lower bounds on the length (m) and on the corrections of any path through each arc.
+
+        :math:`\ell^A_i + d_{ij} + \ell^B_j` and :math:`c^A_i + [j \ne B] + c^B_j`, from the
+        shortest-path and breadth-first bounds from A and to B (errors ignored); ``inf`` for
+        an arc on no A-B path.
+        """
+        arcs = instance.arcs
+        t, h = self.arc_tail, self.arc_head
+        length = arcs.distance_from_start[t] + self.arc_length + arcs.distance_to_end[h]
+        corrections = (
+            arcs.corrections_from_start[t] + (h != instance.end) + arcs.corrections_to_end[h]
+        )
+        return length, corrections
+
     def removable(
         self, instance: Instance, max_length: float = math.inf, max_corrections: float = math.inf
     ) -> np.ndarray:
         """Arcs that no path of length at most ``max_length`` with at most ``max_corrections``
         corrections can use (a boolean mask over the arc columns; see the module docstring)."""
-        arcs = instance.arcs
-        t, h = self.arc_tail, self.arc_head
-        out = np.zeros(self.n_arcs, dtype=bool)
-        if math.isfinite(max_length):
-            through = arcs.distance_from_start[t] + self.arc_length + arcs.distance_to_end[h]
-            out |= through > loosen(max_length)
-        if math.isfinite(max_corrections):
-            via = arcs.corrections_from_start[t] + (h != instance.end) + arcs.corrections_to_end[h]
-            out |= via > max_corrections + 0.5
-        return out
+        return removable_by(self.arc_bounds(instance), max_length, max_corrections)
+
+
+def removable_by(
+    bounds: tuple[np.ndarray, np.ndarray], max_length: float, max_corrections: float
+) -> np.ndarray:
+    """The mask of :meth:`MilpData.removable`, from precomputed :meth:`MilpData.arc_bounds`."""
+    length, corrections = bounds
+    out = np.zeros(length.size, dtype=bool)
+    if math.isfinite(max_length):
+        out |= length > loosen(max_length)
+    if math.isfinite(max_corrections):
+        out |= corrections > max_corrections + 0.5
+    return out
 
 
 class _Rows:

@@ -1,10 +1,10 @@
 """How the problem is solved exactly: label-setting, the MILP on four backends, certification."""
 
 from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
-from .front import METHODS, OBJECTIVES, CertificationError, same_length, solve
+from .front import METHODS, OBJECTIVES, CertificationError, solve
 from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
 from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
-from .result import CheckerRejected, FrontPoint, Result, Status, certified_point
+from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
 
 __all__ = [
     "BACKENDS",

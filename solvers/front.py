@@ -24,7 +24,7 @@ from typing import Any
 from ..model import Instance, reachability_issue
 from .labeling import label_front
 from .milp import eq14_weights, milp_front
-from .result import Result, Status, certified_point
+from .result import Result, Status, certified_point, same_length
 
 OBJECTIVES = ("pareto", "min-corrections", "min-length", "weighted")
 METHODS = ("label", "milp", "certify")
@@ -32,11 +32,6 @@ METHODS = ("label", "milp", "certify")
 
 class CertificationError(RuntimeError):
     """The two exact methods disagree: one of them has a bug."""
-
-
-def same_length(a: float, b: float) -> bool:
-    """Whether two lengths (m) agree to the exact methods' tolerance (1e-9 relative, 1e-6 m)."""
-    return abs(a - b) <= 1e-9 * max(abs(a), abs(b)) + 1e-6
 
 
 def solve(

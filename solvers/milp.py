@@ -51,10 +51,10 @@ from typing import Any
 import numpy as np
 
 from ..model import CheckReport, Instance, check
-from ..model.formulation import build_milp, loosen
+from ..model.formulation import build_milp, loosen, removable_by
 from .backends import MilpSolve, SolveRequest, make_backend
 from .labeling import beam_paths, label_front
-from .result import FrontPoint, Result, Status, certified_point
+from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
 
 STARTS = ("none", "greedy", "label")
 WARM = ("cutoff", "hint", "off")
@@ -73,13 +73,12 @@ def weighted_ranges(
     """For each front point ``(corrections, length)``, the α interval on which it minimises
     :math:`F_\\alpha`, or ``None`` if it is unsupported (no α in (0, 1) reaches it)."""
     out: list[tuple[float, float] | None] = []
+    wl, wk = eq14_weights(instance, 1.0)[0], eq14_weights(instance, 0.0)[1]
     for k, L in front:
         lo, hi = 0.0, 1.0
         for k2, L2 in front:
             if (k2, L2) == (k, L):
                 continue
-            # F(k, L) <= F(k2, L2)  <=>  a * (wl*(L-L2) - wk*(k-k2)) <= -wk*(k-k2)
-            wl, wk = eq14_weights(instance, 1.0)[0], eq14_weights(instance, 0.0)[1]
             dl, dk = wl * (L - L2), wk * (k - k2)
             # alpha*dl + (1-alpha)*dk <= 0  <=>  alpha*(dl - dk) <= -dk
             coef, rhs = dl - dk, -dk
@@ -148,23 +147,32 @@ class MilpRun:
         began = time.perf_counter()
         self.data = build_milp(instance, formulation)
         self.backend = make_backend(backend, instance, self.data, solver_log)
+        self.bounds = self.data.arc_bounds(instance)
         self.build_seconds = time.perf_counter() - began
         self.known: list[_Known] = []
         self.solves: list[dict[str, Any]] = []
         began = time.perf_counter()
         if start == "greedy":
             for _, _, rows in beam_paths(instance, 1):
-                self.add(instance.ids_of(rows))
+                self.add(instance.ids_of(rows), "the greedy")
         elif start == "label":
             for _, _, rows in label_front(instance).points:
-                self.add(instance.ids_of(rows))
+                self.add(instance.ids_of(rows), "label-setting")
         self.start_seconds = time.perf_counter() - began
 
-    def add(self, path: list[int]) -> None:
-        """Keep a feasible path (point numbers) as an incumbent."""
+    def add(self, path: list[int], source: str) -> None:
+        """Keep a feasible path (point numbers) found by ``source`` as an incumbent.
+
+        Raises
+        ------
+        CheckerRejected
+            If the checker rejects the path: ``source`` has a bug.
+        """
         report = check(self.instance, path)
         if not report.feasible:
-            raise ValueError(f"incumbent {path} is infeasible: {report.first_violation}")
+            raise CheckerRejected(
+                f"{source} returned path {path} that the checker rejects: {report.first_violation}"
+            )
         self.known.append(_Known(report))
 
     def best(
@@ -216,7 +224,7 @@ class MilpRun:
         self._log(what, max_corrections, max_length, inc, fixed, s)
         if s.x is not None:
             rows = self.data.path_rows(s.x, self.instance.start)
-            self.add(self.instance.ids_of(rows))
+            self.add(self.instance.ids_of(rows), f"the MILP on {self.backend_name}")
         best = self.best(weights, max_corrections, max_length)
         if s.status == "infeasible" and best is None:
             return None, math.inf, "infeasible"
@@ -241,17 +249,14 @@ class MilpRun:
         max_corrections: float,
         max_length: float,
     ) -> np.ndarray:
-        data, arcs, inst = self.data, self.instance.arcs, self.instance
-        t, h = data.arc_tail, data.arc_head
-        length_lb = arcs.distance_from_start[t] + data.arc_length + arcs.distance_to_end[h]
-        corr_lb = arcs.corrections_from_start[t] + (h != inst.end) + arcs.corrections_to_end[h]
-        value_lb = np.zeros(data.n_arcs)
+        length_lb, corr_lb = self.bounds
+        value_lb = np.zeros(self.data.n_arcs)
         for w, lb in zip(weights, (length_lb, corr_lb)):
             if w:  # an unreachable arc has an infinite bound, and 0 * inf is not 0
                 value_lb = value_lb + w * lb
         slack = 0.25 if weights[0] == 0.0 else 1e-9 * abs(cutoff) + 1e-6 * weights[0]
         out = value_lb > cutoff + slack
-        out |= data.removable(inst, max_length, max_corrections)
+        out |= removable_by(self.bounds, max_length, max_corrections)
         return out
 
     def _log(
@@ -420,8 +425,6 @@ def milp_front(
             Status.TIME_LIMIT,
             "time limit reached before the fewest corrections at the shortest length were proved",
         )
-    from .front import same_length
-
     points: list[FrontPoint] = []
     k = k_min
     while True:

@@ -19,6 +19,11 @@ class Status(str, Enum):
     INFEASIBLE = "infeasible"
 
 
+def same_length(a: float, b: float) -> bool:
+    """Whether two lengths (m) agree to the exact methods' tolerance (1e-9 relative, 1e-6 m)."""
+    return abs(a - b) <= 1e-9 * max(abs(a), abs(b)) + 1e-6
+
+
 class CheckerRejected(RuntimeError):
     """A method returned a path that the independent checker rejects: a bug in that method."""
 

@@ -69,7 +69,19 @@ BIG = 1e15
 """Stands in for an infinite parameter value (cvxpy parameters must be finite)."""
 
 
-class Eq13:
+class _Parameters:
+    """The per-solve parameters both cvxpy models share (set by :class:`CvxpyBackend`)."""
+
+    def __init__(self, m: int) -> None:
+        self.eps = cp.Parameter(name="epsilon", value=BIG)  # ε bound on corrections
+        self.L_bar = cp.Parameter(name="L_bar", value=BIG)  # length cap
+        self.u = cp.Parameter(m, name="u", value=np.ones(m))  # 0 for eliminated arcs
+        self.w_L = cp.Parameter(nonneg=True, name="w_L", value=1.0)
+        self.w_K = cp.Parameter(nonneg=True, name="w_K", value=0.0)
+        self.cutoff = cp.Parameter(name="cutoff", value=BIG)
+
+
+class Eq13(_Parameters):
     """The teaching formulation (module docstring), with its per-solve parameters."""
 
     def __init__(self, instance: Instance) -> None:
@@ -87,12 +99,7 @@ class Eq13:
         self.eta = cp.Variable(m, boolean=True, name="eta")
         self.a = cp.Variable(n, name="a")
         self.b = cp.Variable(n, name="b")
-        self.eps = cp.Parameter(name="epsilon", value=BIG)
-        self.L_bar = cp.Parameter(name="L_bar", value=BIG)
-        self.u = cp.Parameter(m, name="u", value=np.ones(m))
-        self.w_L = cp.Parameter(nonneg=True, name="w_L", value=1.0)
-        self.w_K = cp.Parameter(nonneg=True, name="w_K", value=0.0)
-        self.cutoff = cp.Parameter(name="cutoff", value=BIG)
+        _Parameters.__init__(self, m)
         eta, a, b = self.eta, self.a, self.b
         not_B = (j != B).astype(float)
         length = h @ eta
@@ -137,19 +144,14 @@ class Eq13:
         return x
 
 
-class MatrixModel:
+class MatrixModel(_Parameters):
     """The matrix model ``data`` stated in cvxpy, with the same per-solve parameters."""
 
     def __init__(self, data: MilpData) -> None:
         m, n_cols = data.n_arcs, data.shape[1]
         self.eta = cp.Variable(m, boolean=True, name="eta")
         self.z = cp.Variable(n_cols - m, name="z")
-        self.eps = cp.Parameter(name="epsilon", value=BIG)
-        self.L_bar = cp.Parameter(name="L_bar", value=BIG)
-        self.u = cp.Parameter(m, name="u", value=np.ones(m))
-        self.w_L = cp.Parameter(nonneg=True, name="w_L", value=1.0)
-        self.w_K = cp.Parameter(nonneg=True, name="w_K", value=0.0)
-        self.cutoff = cp.Parameter(name="cutoff", value=BIG)
+        _Parameters.__init__(self, m)
         A = data.matrix.tocsr()
         fixed = np.setdiff1d(np.arange(A.shape[0]), [data.eps_row, data.length_row])
         Ax, Az = A[fixed][:, :m], A[fixed][:, m:]
