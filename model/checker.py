@@ -1,4 +1,4 @@
-"""The independent trajectory checker for Problem 1.
+"""The independent trajectory checker for Problems 1 and 2.
 
 Every path any method returns is passed through :func:`check` before it is reported. The checker
 re-derives everything from the instance alone -- it shares no code with the solvers -- so that it
@@ -12,6 +12,13 @@ can catch their bugs. It follows the model literally:
 * on arrival at a vertical point ``v <= alpha1`` and ``h <= alpha2`` are required, then
   ``v := 0``; at a horizontal point ``v <= beta1`` and ``h <= beta2``, then ``h := 0``;
 * on arrival at B ``v < theta`` and ``h < theta`` (strict).
+
+For Problem 2 (``problem=2``) each leg is flown under a :class:`~uavplan.model.turning.Turning`
+(turning radius, heading at A, turning model; see :mod:`uavplan.model.turning`): the leg's
+flown length -- arc plus straight -- replaces the chord, both errors grow over all of it, and
+the exit heading of each leg starts the next. The one-leg functions used here
+(:func:`~uavplan.model.turning.turn_leg`, :func:`~uavplan.model.turning.paper_leg`) are the
+``math``-module implementations; the solvers use separate array implementations.
 
 After a violation the table goes on as if the correction had been made, so that one check lists
 every violation; the path is feasible only if there is none.
@@ -27,11 +34,17 @@ import pandas as pd
 
 from .instance import Instance
 from .kinds import Kind
+from .turning import LEG_FUNCTIONS, Turning
 
 
 @dataclass(frozen=True)
 class Leg:
-    """One leg of a checked path: errors are those on arrival, before any correction."""
+    """One leg of a checked path: errors are those on arrival, before any correction.
+
+    ``length`` is the flown length; in Problem 1 it is the chord, in Problem 2 the ``arc``
+    (on the turning circle) plus the ``straight`` part, ``turn_angle`` in radians and
+    ``manoeuvre`` as in :class:`~uavplan.model.turning.FlownLeg`.
+    """
 
     source: int
     target: int
@@ -44,6 +57,14 @@ class Leg:
     v_slack: float
     h_slack: float
     violation: str
+    chord: float = math.nan
+    arc: float = 0.0
+    straight: float = math.nan
+    turn_angle: float = 0.0
+    manoeuvre: str = "straight"
+
+
+_TURN_COLUMNS = ("chord", "arc", "straight", "turn_angle", "manoeuvre")
 
 
 @dataclass(frozen=True)
@@ -64,6 +85,10 @@ class CheckReport:
         One :class:`Leg` per leg.
     violations
         Every broken rule, in path order, one sentence each.
+    problem
+        1 (straight legs) or 2 (turning, under ``turning``).
+    turning
+        The turning settings of a Problem 2 check, else ``None``.
     """
 
     path: tuple[int, ...]
@@ -72,6 +97,13 @@ class CheckReport:
     corrections: int
     legs: tuple[Leg, ...] = field(repr=False)
     violations: tuple[str, ...]
+    problem: int = 1
+    turning: Turning | None = None
+
+    @property
+    def chord_length(self) -> float:
+        """Sum of the legs' straight-line distances (m): the Problem 1 length of the path."""
+        return float(sum(leg.chord for leg in self.legs))
 
     @property
     def first_violation(self) -> str | None:
@@ -80,18 +112,28 @@ class CheckReport:
 
     def table(self) -> pd.DataFrame:
         """The per-leg table as a :class:`pandas.DataFrame`."""
-        return pd.DataFrame([asdict(leg) for leg in self.legs], columns=list(Leg.__annotations__))
+        return pd.DataFrame([asdict(leg) for leg in self.legs], columns=self._columns())
+
+    def _columns(self) -> list[str]:
+        return [c for c in Leg.__annotations__ if self.problem != 1 or c not in _TURN_COLUMNS]
 
     def as_dict(self) -> dict[str, Any]:
         """A JSON-ready mapping."""
-        return {
+        out: dict[str, Any] = {
+            "problem": self.problem,
             "path": list(self.path),
             "feasible": self.feasible,
             "length": self.length,
             "corrections": self.corrections,
             "violations": list(self.violations),
-            "legs": [asdict(leg) for leg in self.legs],
+            "legs": [
+                {k: v for k, v in asdict(leg).items() if k in self._columns()} for leg in self.legs
+            ],
         }
+        if self.turning is not None:
+            out["turning"] = self.turning.as_dict()
+            out["chord_length"] = self.chord_length
+        return out
 
     def summary(self) -> str:
         """A human-readable report: the table, the totals and the verdict."""
@@ -99,14 +141,22 @@ class CheckReport:
         if self.legs:
             lines.append(self.table().to_string(index=False, float_format=lambda x: f"{x:.4f}"))
         verdict = "feasible" if self.feasible else f"INFEASIBLE: {self.first_violation}"
+        if self.turning is not None:
+            lines.append(f"Problem 2: {self.turning.describe()}")
+            verdict = f"chord length {self.chord_length:.4f} m, {verdict}"
         lines.append(f"length {self.length:.4f} m, {self.corrections} corrections, {verdict}")
         if len(self.violations) > 1:
             lines.extend(f"  - {v}" for v in self.violations)
         return "\n".join(lines)
 
 
-def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
-    """Check a Problem 1 path given as point numbers from A to B.
+def check(
+    instance: Instance,
+    path: list[int] | tuple[int, ...],
+    problem: int = 1,
+    turning: Turning | None = None,
+) -> CheckReport:
+    """Check a path given as point numbers from A to B.
 
     Parameters
     ----------
@@ -114,12 +164,23 @@ def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
         The instance the path is meant for.
     path
         Point numbers in flight order.
+    problem
+        1 (straight legs) or 2 (legs flown under ``turning``).
+    turning
+        Problem 2's turning settings; ``None`` means the geometric model with the instance's
+        turning radius and a free heading at A.
 
     Returns
     -------
     CheckReport
         The per-leg table, the totals and every violation.
     """
+    if problem not in (1, 2):
+        raise ValueError(f"unknown problem {problem!r} (expected 1 or 2)")
+    if problem == 2 and turning is None:
+        turning = Turning(radius=instance.params.turning_radius)
+    if problem == 1:
+        turning = None
     ids = [int(p) for p in path]
     violations: list[str] = []
     unknown = [p for p in ids if not instance.has_id(p)]
@@ -128,7 +189,7 @@ def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
     for p in unknown:
         violations.append(f"point {p} does not exist")
     if unknown or len(ids) < 2:
-        return CheckReport(tuple(ids), False, 0.0, 0, (), tuple(violations))
+        return CheckReport(tuple(ids), False, 0.0, 0, (), tuple(violations), problem, turning)
 
     rows = [instance.row_of(p) for p in ids]
     kinds = [instance.kind(r) for r in rows]
@@ -156,15 +217,28 @@ def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
     coords = instance.coords
     v = h = total = 0.0
     legs = []
+    fly = None if turning is None else LEG_FUNCTIONS[turning.model]
+    heading = None if turning is None else turning.heading
     for a, b, pa, pb, kind in zip(rows, rows[1:], ids, ids[1:], kinds[1:]):
         dx = float(coords[b, 0]) - float(coords[a, 0])
         dy = float(coords[b, 1]) - float(coords[a, 1])
         dz = float(coords[b, 2]) - float(coords[a, 2])
-        d = math.sqrt(dx * dx + dy * dy + dz * dz)
+        chord = math.sqrt(dx * dx + dy * dy + dz * dz)
+        d, arc, straight, angle, manoeuvre = chord, 0.0, chord, 0.0, "straight"
+        broken = []
+        if fly is not None and turning is not None:
+            flown = fly(tuple(coords[a]), heading, tuple(coords[b]), turning.radius)
+            d, arc, straight = flown.length, flown.arc, flown.straight
+            angle, manoeuvre, heading = flown.angle, flown.manoeuvre, flown.heading
+            if not flown.flyable:
+                broken.append(
+                    f"the leg {pa} -> {pb} cannot be flown under the paper's turning model: "
+                    f"its turning radius {0.5 * chord * math.cos(angle):.3f} m is below "
+                    f"{turning.radius:g} m"
+                )
         total += d
         v += prm.delta * d
         h += prm.delta * d
-        broken = []
         if kind is Kind.START:
             v_lim = h_lim = math.nan
         else:
@@ -179,7 +253,24 @@ def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
                     )
         violations.extend(broken)
         legs.append(
-            Leg(pa, pb, kind.label, d, v, h, v_lim, h_lim, v_lim - v, h_lim - h, "; ".join(broken))
+            Leg(
+                pa,
+                pb,
+                kind.label,
+                d,
+                v,
+                h,
+                v_lim,
+                h_lim,
+                v_lim - v,
+                h_lim - h,
+                "; ".join(broken),
+                chord,
+                arc,
+                straight,
+                angle,
+                manoeuvre,
+            )
         )
         if kind is Kind.VERTICAL:
             v = 0.0
@@ -187,5 +278,12 @@ def check(instance: Instance, path: list[int] | tuple[int, ...]) -> CheckReport:
             h = 0.0
     corrections = sum(k in (Kind.VERTICAL, Kind.HORIZONTAL) for k in kinds)
     return CheckReport(
-        tuple(ids), not violations, total, corrections, tuple(legs), tuple(violations)
+        tuple(ids),
+        not violations,
+        total,
+        corrections,
+        tuple(legs),
+        tuple(violations),
+        problem,
+        turning,
     )

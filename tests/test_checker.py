@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from uavplan.model import Kind, Parameters, check
+from uavplan.model import Kind, Parameters, Turning, check
 from uavplan.solvers import enumerate_paths
 
 from conftest import E, H, S, V, make_instance, random_instance
@@ -138,3 +138,78 @@ def test_feasible_legs_are_candidate_arcs(path):
         assert all((a, b) in arcs for a, b in itertools.pairwise(path))
         for leg in report.legs:
             assert leg.length <= SMALL.params.max_leg(Kind[leg.kind.upper()])
+
+
+# Problem 2: A heads +x by choice (heading given), a quarter circle of radius 2 takes it to
+# H = (2, 2), a straight leg of 3 to V = (2, 5), and B lies 4 straight ahead.
+TURN = [(S, 0, 0, 0), (H, 2, 2, 0), (V, 2, 5, 0), (E, 2, 9, 0)]
+TURN_PARAMS = Parameters(alpha1=20, alpha2=20, beta1=20, beta2=20, theta=20, delta=1)
+
+
+def test_problem2_flies_the_arc_and_grows_errors_over_it():
+    """With a heading at A, the first leg is a quarter circle: errors grow over pi, not 2.83."""
+    inst = make_instance(TURN, TURN_PARAMS)
+    turning = Turning(radius=2.0, heading=(1.0, 0.0, 0.0))
+    report = check(inst, [0, 1, 2, 3], problem=2, turning=turning)
+    assert report.feasible, report.violations
+    first = report.legs[0]
+    # H is on the turning circle, where the tangent's length is a square root of a rounding
+    # difference: arc and straight part are good to 1e-7, their sum to the last digit.
+    assert first.manoeuvre == "turn" and math.isclose(first.arc, math.pi, rel_tol=1e-7)
+    assert math.isclose(first.straight, 0.0, abs_tol=1e-7)
+    assert math.isclose(first.v, math.pi) and math.isclose(first.chord, math.sqrt(8))
+    assert all(leg.turn_angle < 1e-6 for leg in report.legs[1:])  # then straight on
+    assert math.isclose(report.length, math.pi + 7)
+    assert math.isclose(report.chord_length, math.sqrt(8) + 7)
+    assert report.as_dict()["turning"]["heading_at_a"] == [1.0, 0.0, 0.0]
+
+
+def test_problem2_free_heading_flies_the_first_leg_straight():
+    """Without a heading the first leg is its chord; the turn then comes at H."""
+    inst = make_instance(TURN, TURN_PARAMS)
+    report = check(inst, [0, 1, 2, 3], problem=2, turning=Turning(radius=2.0))
+    assert report.legs[0].manoeuvre == "straight"
+    assert report.legs[1].manoeuvre == "turn" and report.legs[1].turn_angle > 0
+    assert report.length > check(inst, [0, 1, 2, 3]).length
+
+
+def test_problem2_can_break_a_limit_that_problem1_meets():
+    """The arc's extra length alone pushes the error at H over beta2 = 3."""
+    tight = Parameters(alpha1=20, alpha2=20, beta1=20, beta2=3, theta=20, delta=1)
+    inst = make_instance(TURN, tight)
+    turning = Turning(radius=2.0, heading=(1.0, 0.0, 0.0))
+    assert check(inst, [0, 1, 2, 3]).feasible
+    report = check(inst, [0, 1, 2, 3], problem=2, turning=turning)
+    assert not report.feasible
+    assert report.first_violation.startswith("horizontal error 3.141593 on arrival at horizontal")
+
+
+def test_problem2_paper_model_refuses_tight_legs():
+    """Under the paper's model a leg shorter than 2R cannot be flown from a set heading."""
+    inst = make_instance(TURN, TURN_PARAMS)
+    report = check(inst, [0, 1, 2, 3], problem=2, turning=Turning(radius=2.0, model="paper"))
+    assert not report.feasible
+    assert "cannot be flown under the paper's turning model" in report.first_violation
+    assert report.legs[1].manoeuvre == "too-tight"
+
+
+def test_problem2_default_turning_uses_the_instance_radius():
+    """problem=2 without settings: geometric model, the instance's radius, free heading."""
+    report = check(SMALL, SMALL.ids_of(FEASIBLE[0]), problem=2)
+    assert report.turning == Turning(radius=SMALL.params.turning_radius)
+    assert "chord" in report.table().columns and "chord" not in check(SMALL, [0]).table()
+
+
+@settings(max_examples=200, deadline=None)
+@given(paths())
+def test_problem2_is_never_shorter_than_problem1(path):
+    """Every flown leg is at least its chord, so turning only lengthens and only breaks limits."""
+    ids = SMALL.ids_of(path)
+    straight = check(SMALL, ids)
+    turned = check(SMALL, ids, problem=2)
+    if straight.legs:
+        assert turned.length >= straight.length - 1e-9
+        for a, b in zip(straight.legs, turned.legs):
+            assert b.length >= a.length - 1e-9 and math.isclose(a.length, b.chord)
+    if turned.feasible:
+        assert straight.feasible
