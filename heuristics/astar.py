@@ -1,4 +1,5 @@
-r"""The improved sparse A* of the paper (§4.2) and the basic A* it improves on, for Problem 1.
+r"""The improved sparse A* of the paper (§4.2) and the basic A* it improves on, for Problems 1
+and 2.
 
 Both search the correction points with one node per point, an open list (a heap on f) and a
 closed list, as A* does on a map. A node carries the flown length :math:`S_n`, the corrections
@@ -24,8 +25,17 @@ Improved sparse A* (Eqs. 28-32)
     within :math:`\min(\alpha_1 - v, \alpha_2 - h)/\delta`, a horizontal one within
     :math:`\min(\beta_1 - v, \beta_2 - h)/\delta`, B within :math:`(\theta - \max(v, h))/\delta`,
     so successors are generated only inside that sphere (a k-d tree ball query) and only if
-    their arrival is allowed; nothing outside the error limits is ever generated. (Problem 2's
-    turning limit joins these constraints with the turning model.)
+    their arrival is allowed; nothing outside the error limits is ever generated.
+
+Problem 2
+    With a :class:`~uavplan.model.turning.Turning` a node also carries the heading its leg
+    arrived on, and each leg is flown from it under the turning model: :math:`S_n` is the flown
+    length, the errors grow over it, and the sphere's radius is compared with the *flown*
+    length (the chord is a lower bound on it, so the ball query still finds every candidate).
+    The turning limit is the model's: in the paper's model a leg whose radius
+    :math:`r_j = (\eta_j/2)\cos\varphi_j` is below R is not generated (the sparse expansion
+    skips it); in the geometric model every turn can be flown and costs its arc. The basic A*
+    flies its legs the same way and checks on arrival.
 
 Basic A* ("before improvement")
     :math:`f = g + h` with g the flown length and h the straight distance to B. Every
@@ -47,9 +57,9 @@ import time
 import numpy as np
 from scipy.spatial import cKDTree
 
-from ..model import Instance, Kind
+from ..model import Instance, Kind, Turning
 from .result import HeuristicResult
-from .walk import ErrorWalk
+from .walk import ErrorWalk, Heading
 
 #: The (q1, q2, q3) weight rows run by default.
 WEIGHT_ROWS: dict[str, tuple[float, float, float]] = {
@@ -64,6 +74,7 @@ def astar(
     improved: bool = True,
     weights: tuple[float, float, float] = WEIGHT_ROWS["length"],
     time_limit: float | None = None,
+    turning: Turning | None = None,
 ) -> HeuristicResult:
     """Run the improved sparse A* (``improved=True``) or the basic A*.
 
@@ -77,6 +88,8 @@ def astar(
         (q1, q2, q3) of the improved cost.
     time_limit
         Seconds; the search gives up when it passes them.
+    turning
+        Problem 2's turning settings (``None``: Problem 1).
 
     Returns
     -------
@@ -87,7 +100,7 @@ def astar(
         raise ValueError(f"weights must be three finite numbers >= 0, got {weights}")
     began = time.perf_counter()
     method = "astar" if improved else "astar-basic"
-    walk = ErrorWalk(instance)
+    walk = ErrorWalk(instance, turning)
     p, delta = instance.params, instance.params.delta
     coords = instance.coords
     start, end = instance.start, instance.end
@@ -109,10 +122,18 @@ def astar(
     def ahead(row: int) -> float:
         return q3 * to_end[row] / ab if improved else to_end[row]
 
-    def successors(row: int, v: float, h: float) -> list[tuple[int, float]]:
+    def successors(
+        row: int, v: float, h: float, heading: Heading
+    ) -> list[tuple[int, float, Heading]]:
         if not improved:
             out = arcs.out(row)
-            return list(zip(arcs.heads[out].tolist(), arcs.lengths[out].tolist()))
+            if turning is None:
+                return [
+                    (m, d, None)
+                    for m, d in zip(arcs.heads[out].tolist(), arcs.lengths[out].tolist())
+                ]
+            flown = [(m, *walk.fly(row, m, heading)) for m in arcs.heads[out].tolist()]
+            return [(m, d, hd) for m, d, hd, ok in flown if ok]
         assert tree is not None
         reach_v = min(p.alpha1 - v, p.alpha2 - h) / delta
         reach_h = min(p.beta1 - v, p.beta2 - h) / delta
@@ -124,14 +145,16 @@ def astar(
         for m in tree.query_ball_point(coords[row], radius):
             if m == row or m == start:
                 continue
-            d = walk.leg(row, m)
             cap = reach_v if is_vertical[m] else reach_h if is_horizontal[m] else reach_b
-            if d <= cap:
-                found.append((m, d))
+            if walk.leg(row, m) > cap:
+                continue  # the chord alone breaks the limit, whatever the turn
+            d, arrival, flyable = walk.fly(row, m, heading)
+            if flyable and d <= cap:
+                found.append((m, d, arrival))
         return found
 
-    # node: row -> [cost so far, length, corrections, v, h, parent]
-    node: dict[int, list] = {start: [0.0, 0.0, 0, 0.0, 0.0, -1]}
+    # node: row -> [cost so far, length, corrections, v, h, parent, heading]
+    node: dict[int, list] = {start: [0.0, 0.0, 0, 0.0, 0.0, -1, walk.start_heading]}
     heap = [(ahead(start), 0, start)]
     closed: set[int] = set()
     expansions = generated = tick = 0
@@ -148,8 +171,8 @@ def astar(
         if time_limit is not None and time.perf_counter() - began > time_limit:
             reason = f"time limit reached after {expansions} expansions"
             break
-        _, length, corr, v, h, _ = node[n]
-        for m, d in successors(n, v, h):
+        _, length, corr, v, h, _, heading = node[n]
+        for m, d, arrival in successors(n, v, h, heading):
             if m in closed:
                 continue
             generated += 1
@@ -161,7 +184,7 @@ def astar(
             old = node.get(m)
             if old is not None and old[0] <= g:
                 continue
-            node[m] = [g, length + d, corr2, v2, h2, n]
+            node[m] = [g, length + d, corr2, v2, h2, n, arrival]
             tick += 1
             heapq.heappush(heap, (g + ahead(m), tick, m))
     rows = None
@@ -189,4 +212,5 @@ def astar(
         expansions,
         stats=stats,
         reason=reason,
+        turning=turning,
     )

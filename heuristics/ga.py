@@ -44,6 +44,12 @@ Improved versus traditional
     (:mod:`.adaptive`); the traditional GA uses fixed probabilities. Everything else is shared,
     so the comparison isolates the adaptive probabilities.
 
+Problem 2
+    With a :class:`~uavplan.model.turning.Turning` the cost flies every leg under the turning
+    model (:meth:`~.walk.ErrorWalk.score`): the length is the flown length and the errors grow
+    over it, so selection sees Problem 2's objective and limits. The random walks and the
+    repair keep testing arrivals with chord legs, a cheap proxy that the cost then corrects.
+
 The result is the best feasible individual seen in any generation, passed through the checker.
 """
 
@@ -58,7 +64,7 @@ import numpy as np
 import pandas as pd
 from scipy.spatial import cKDTree
 
-from ..model import Instance, Kind
+from ..model import Instance, Kind, Turning
 from .adaptive import CROSSOVER, MUTATION, crossover_probability, mutation_probability
 from .result import HeuristicResult
 from .walk import ErrorWalk
@@ -85,9 +91,17 @@ class Generation:
 class _Problem:
     """The instance as the GA sees it: the rectangle, the error walk and the cost."""
 
-    def __init__(self, instance: Instance, preference: float, penalty: float, corridor: float):
+    def __init__(
+        self,
+        instance: Instance,
+        preference: float,
+        penalty: float,
+        corridor: float,
+        turning: Turning | None = None,
+    ):
         self.instance = instance
-        self.walk = ErrorWalk(instance)
+        self.walk = ErrorWalk(instance, turning)
+        self.turning = turning
         a, b = instance.coords[instance.start], instance.coords[instance.end]
         self.ab = float(np.linalg.norm(b - a))
         axis = (b - a) / self.ab
@@ -228,6 +242,7 @@ def genetic_algorithm(
     seed: int = 0,
     time_limit: float | None = None,
     on_generation: Callable[[Generation], None] | None = None,
+    turning: Turning | None = None,
 ) -> HeuristicResult:
     """Run the improved adaptive GA (``adaptive=True``) or the traditional GA.
 
@@ -254,6 +269,8 @@ def genetic_algorithm(
         Seconds; the run stops after the first generation that ends past it.
     on_generation
         Called after every generation (the CLI drives its progress bar with it).
+    turning
+        Problem 2's turning settings (``None``: Problem 1).
 
     Returns
     -------
@@ -267,7 +284,7 @@ def genetic_algorithm(
     began = time.perf_counter()
     method = "ga" if adaptive else "ga-traditional"
     rng = np.random.default_rng(seed)
-    prob = _Problem(instance, preference, penalty, corridor)
+    prob = _Problem(instance, preference, penalty, corridor, turning)
     options = {
         "preference": preference,
         "population": population,
@@ -286,6 +303,7 @@ def genetic_algorithm(
         return HeuristicResult.checked(
             instance, method, None, time.perf_counter() - began, 0, seed=seed,
             stats=options, reason="no correction point lies in the rectangle around AB",
+            turning=turning,
         )  # fmt: skip
     pop = [_repair(prob, _random_walk(prob, rng)) for _ in range(population)]
     best: tuple[float, tuple[int, ...]] | None = None
@@ -347,4 +365,5 @@ def genetic_algorithm(
         reason=None
         if path
         else f"no individual of {gen} generations was feasible (this proves nothing)",
+        turning=turning,
     )

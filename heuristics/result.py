@@ -8,7 +8,7 @@ from typing import Any
 
 import pandas as pd
 
-from ..model import Instance
+from ..model import Instance, Turning
 from ..solvers.result import FrontPoint, Result, Status, certified_point
 
 
@@ -37,6 +37,9 @@ class HeuristicResult:
     infeasible
         True when no path exists at all (the leg-length limits cut A from B), a proof that
         does not depend on the heuristic.
+    turning
+        Problem 2's turning settings the path was flown and checked under (``None``:
+        Problem 1).
     """
 
     method: str
@@ -48,6 +51,7 @@ class HeuristicResult:
     stats: dict[str, Any] = field(default_factory=dict)
     reason: str | None = None
     infeasible: bool = False
+    turning: Turning | None = None
 
     @classmethod
     def checked(
@@ -57,9 +61,11 @@ class HeuristicResult:
         rows: list[int] | None,
         runtime: float,
         iterations: int,
+        turning: Turning | None = None,
         **extra: Any,
     ) -> HeuristicResult:
-        """Build a result from a path given as rows (A to B), through the checker.
+        """Build a result from a path given as rows (A to B), through the checker (the
+        Problem 2 checker under ``turning`` when it is given).
 
         Raises
         ------
@@ -69,8 +75,10 @@ class HeuristicResult:
         point = None
         if rows is not None:
             ids = instance.ids_of(rows)
-            point = certified_point(instance, ids, Status.FEASIBLE, -math.inf, method)
-        return cls(method, point, runtime, iterations, **extra)
+            point = certified_point(
+                instance, ids, Status.FEASIBLE, -math.inf, method, turning=turning
+            )
+        return cls(method, point, runtime, iterations, turning=turning, **extra)
 
     def to_result(self, instance: Instance, objective: str) -> Result:
         """The solve-level :class:`~uavplan.solvers.result.Result` (a front of one entry).
@@ -90,6 +98,8 @@ class HeuristicResult:
                 self.runtime,
                 reason=self.reason,
                 stats=stats,
+                problem=1 if self.turning is None else 2,
+                turning=self.turning,
             )
         return Result(
             instance.name,
@@ -99,4 +109,6 @@ class HeuristicResult:
             Status.FEASIBLE,
             self.runtime,
             stats=stats,
+            problem=1 if self.turning is None else 2,
+            turning=self.turning,
         )

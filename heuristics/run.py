@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 
-from ..model import Instance, reachability_issue
+from ..model import Instance, Turning, reachability_issue
 from .astar import WEIGHT_ROWS, astar
 from .ga import GENERATIONS, POPULATION, PREFERENCE, Generation, genetic_algorithm
 from .result import HeuristicResult
@@ -27,6 +27,7 @@ def run_heuristic(
     weights: tuple[float, float, float] = WEIGHT_ROWS["length"],
     time_limit: float | None = None,
     on_generation: Callable[[Generation], None] | None = None,
+    turning: Turning | None = None,
 ) -> HeuristicResult:
     """Run one heuristic on ``instance``.
 
@@ -41,6 +42,8 @@ def run_heuristic(
         (q1, q2, q3) of the improved sparse A*.
     time_limit
         Seconds.
+    turning
+        Problem 2's turning settings (``None``: Problem 1).
 
     Returns
     -------
@@ -53,7 +56,13 @@ def run_heuristic(
     issue = reachability_issue(instance)
     if issue is not None:
         return HeuristicResult(
-            method, None, time.perf_counter() - began, 0, reason=issue, infeasible=True
+            method,
+            None,
+            time.perf_counter() - began,
+            0,
+            reason=issue,
+            infeasible=True,
+            turning=turning,
         )
     if method in RANDOMISED:
         return genetic_algorithm(
@@ -65,5 +74,12 @@ def run_heuristic(
             seed=seed,
             time_limit=time_limit,
             on_generation=on_generation,
+            turning=turning,
         )
-    return astar(instance, improved=method == "astar", weights=weights, time_limit=time_limit)
+    return astar(
+        instance,
+        improved=method == "astar",
+        weights=weights,
+        time_limit=time_limit,
+        turning=turning,
+    )

@@ -7,6 +7,11 @@ at a vertical point ``v <= α1`` and ``h <= α2`` then ``v := 0``; at a horizont
 ``v <= β1`` and ``h <= β2`` then ``h := 0``; at B ``v < θ`` and ``h < θ``) and adds up the
 relative excess of every broken limit. It is a scoring aid only: every path a heuristic returns
 still goes through the independent checker.
+
+With a :class:`~uavplan.model.turning.Turning` (Problem 2) each leg is flown by the turning
+model's one-leg function from the heading the previous leg left (:meth:`ErrorWalk.fly`), so
+the length and the errors are those flown; a leg the paper's model cannot fly counts as one
+broken limit with excess 1.
 """
 
 from __future__ import annotations
@@ -16,7 +21,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..model import Instance, Kind
+from ..model import Instance, Kind, Turning
+from ..model.turning import LEG_FUNCTIONS
+
+Heading = tuple[float, float, float] | None
 
 #: Excess charged for an error that equals θ at B (the limit there is strict).
 STRICT_EXCESS = 1e-9
@@ -56,11 +64,16 @@ class ErrorWalk:
     ----------
     instance
         The instance.
+    turning
+        Problem 2's turning settings, or ``None`` for straight legs.
     """
 
-    def __init__(self, instance: Instance) -> None:
+    def __init__(self, instance: Instance, turning: Turning | None = None) -> None:
         p = instance.params
         self.instance = instance
+        self.turning = turning
+        self._fly = None if turning is None else LEG_FUNCTIONS[turning.model]
+        self.start_heading: Heading = None if turning is None else turning.heading
         self.delta = p.delta
         self.xyz: list[list[float]] = instance.coords.tolist()
         self.start, self.end = instance.start, instance.end
@@ -80,6 +93,14 @@ class ErrorWalk:
         pa, pb = self.xyz[a], self.xyz[b]
         dx, dy, dz = pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]
         return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+    def fly(self, a: int, b: int, heading: Heading) -> tuple[float, Heading, bool]:
+        """Fly the leg from row ``a`` to row ``b`` starting on ``heading``: the flown length,
+        the heading on arrival, and whether the leg can be flown (straight legs: always)."""
+        if self._fly is None or self.turning is None:
+            return self.leg(a, b), None, True
+        leg = self._fly(self.xyz[a], heading, self.xyz[b], self.turning.radius)
+        return leg.length, leg.heading, leg.flyable
 
     def arrive(self, row: int, v: float, h: float) -> tuple[bool, float, float]:
         """Whether errors ``(v, h)`` on arrival at ``row`` are allowed, and the errors after."""
@@ -105,9 +126,12 @@ class ErrorWalk:
         delta = self.delta
         v = h = length = excess = 0.0
         broken = 0
-        prev = self.start
+        prev, heading = self.start, self.start_heading
         for row in (*sequence, self.end):
-            d = self.leg(prev, row)
+            d, heading, flyable = self.fly(prev, row, heading)
+            if not flyable:
+                excess += 1.0
+                broken += 1
             length += d
             v += delta * d
             h += delta * d

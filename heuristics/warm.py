@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..model import Instance
+from ..model import Instance, Turning
 from .astar import WEIGHT_ROWS, astar
 from .ga import genetic_algorithm
 
@@ -10,7 +10,9 @@ from .ga import genetic_algorithm
 WARM_SOURCES = ("astar", "ga")
 
 
-def warm_paths(instance: Instance, source: str, seed: int = 0) -> list[list[int]]:
+def warm_paths(
+    instance: Instance, source: str, seed: int = 0, *, turning: Turning | None = None
+) -> list[list[int]]:
     """Feasible paths (point numbers, A to B) from a heuristic, each through the checker.
 
     They are meant as ``incumbents`` of :func:`uavplan.solve`: MILP incumbents and
@@ -18,12 +20,13 @@ def warm_paths(instance: Instance, source: str, seed: int = 0) -> list[list[int]
 
     ``astar`` runs the improved sparse A* with every weight row of
     :data:`~uavplan.heuristics.astar.WEIGHT_ROWS`; ``ga`` runs the improved adaptive GA with
-    its defaults and ``seed``. A run that finds nothing contributes nothing.
+    its defaults and ``seed``. A run that finds nothing contributes nothing. With ``turning``
+    the heuristics fly Problem 2 and their paths are feasible under it.
     """
     if source == "astar":
-        runs = [astar(instance, weights=w) for w in WEIGHT_ROWS.values()]
+        runs = [astar(instance, weights=w, turning=turning) for w in WEIGHT_ROWS.values()]
     elif source == "ga":
-        runs = [genetic_algorithm(instance, seed=seed)]
+        runs = [genetic_algorithm(instance, seed=seed, turning=turning)]
     else:
         raise ValueError(f"unknown source {source!r} (expected one of {', '.join(WARM_SOURCES)})")
     paths: list[list[int]] = []

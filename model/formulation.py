@@ -209,14 +209,7 @@ class MilpData:
         if not report.feasible:
             raise ValueError(f"path {list(path)} is infeasible: {report.first_violation}")
         rows = [instance.row_of(p) for p in path]
-        key = self.arc_tail * instance.n + self.arc_head
-        order = np.argsort(key)
-        legs = np.asarray(rows[:-1], dtype=np.int64) * instance.n + np.asarray(rows[1:])
-        pos = np.searchsorted(key[order], legs)
-        pos = np.minimum(pos, key.size - 1)
-        if key.size == 0 or np.any(key[order][pos] != legs):
-            raise ValueError(f"path {list(path)} uses a leg that is not a candidate arc")
-        cols = order[pos]
+        cols = self.arc_columns(instance, rows)
         x = np.zeros(self.shape[1])
         x[cols] = 1.0
         if self.formulation == "big-m":
@@ -228,6 +221,24 @@ class MilpData:
                 vertical = instance.kinds[here] == Kind.VERTICAL
                 x[self.y_col[col]] = leg.h if vertical else leg.v
         return x
+
+    def arc_columns(self, instance: Instance, rows: list[int]) -> np.ndarray:
+        """The arc columns of the legs of a row sequence, in flight order.
+
+        Raises
+        ------
+        ValueError
+            If a leg is not a candidate arc.
+        """
+        key = self.arc_tail * instance.n + self.arc_head
+        order = np.argsort(key)
+        legs = np.asarray(rows[:-1], dtype=np.int64) * instance.n + np.asarray(rows[1:])
+        pos = np.searchsorted(key[order], legs)
+        pos = np.minimum(pos, key.size - 1)
+        if key.size == 0 or np.any(key[order][pos] != legs):
+            path = instance.ids_of(list(rows))
+            raise ValueError(f"path {path} uses a leg that is not a candidate arc")
+        return order[pos]
 
     def arc_bounds(self, instance: Instance) -> tuple[np.ndarray, np.ndarray]:
         r"""Lower bounds on the length (m) and on the corrections of any path through each arc.

@@ -1,10 +1,14 @@
-"""How the problem is solved exactly: label-setting, the MILP on four backends, certification."""
+"""How the problem is solved exactly: label-setting, the MILP on four backends, certification,
+and Problem 2's enumerations under turning."""
 
 from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
 from .front import METHODS, OBJECTIVES, CertificationError, solve
 from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
 from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
+from .problem2 import default_turning, solve_turning
 from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
+from .turning import TurningFront, turning_front
+from .turning_milp import milp_turning_front
 
 __all__ = [
     "BACKENDS",
@@ -27,8 +31,13 @@ __all__ = [
     "Result",
     "Status",
     "certified_point",
+    "default_turning",
     "enumerate_paths",
     "label_front",
+    "milp_turning_front",
     "same_length",
     "solve",
+    "solve_turning",
+    "turning_front",
+    "TurningFront",
 ]

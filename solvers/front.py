@@ -1,4 +1,5 @@
-"""One entry point for Problem 1: the front by label-setting, by MILP, or certified by both.
+"""One entry point for Problems 1 and 2: the front by label-setting, by MILP, or certified by
+both (Problem 2, ``problem=2``, is delegated to :mod:`uavplan.solvers.problem2`).
 
 Objectives
     ``pareto``: the whole (corrections, length) front, sorted by corrections;
@@ -21,9 +22,10 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from ..model import Instance, reachability_issue
+from ..model import Instance, Turning, reachability_issue
 from .labeling import BEAM_WIDTH, label_front
 from .milp import eq14_weights, milp_front
+from .problem2 import solve_turning
 from .result import CheckerRejected, Result, Status, certified_point, same_length
 
 OBJECTIVES = ("pareto", "min-corrections", "min-length", "weighted")
@@ -47,8 +49,10 @@ def solve(
     warm: str = "cutoff",
     preference: float | None = None,
     incumbents: Sequence[Sequence[int]] = (),
+    problem: int = 1,
+    turning: Turning | None = None,
 ) -> Result:
-    """Solve Problem 1 exactly and return the front.
+    """Solve Problem 1 (or 2) exactly and return the front.
 
     Parameters
     ----------
@@ -74,7 +78,26 @@ def solve(
         label-setting's upper bounds. Each must pass the checker.
     preference
         α of the weighted objective, in (0, 1).
+    problem, turning
+        ``problem=2`` flies every leg under ``turning`` (default: the geometric model, the
+        instance's radius, a free heading at A) and solves by
+        :func:`~uavplan.solvers.problem2.solve_turning`; ``start`` and ``warm`` do not apply.
     """
+    if problem == 2:
+        return solve_turning(
+            instance,
+            turning,
+            method,
+            objective,
+            time_limit,
+            progress,
+            backend=backend,
+            formulation=formulation,
+            preference=preference,
+            incumbents=incumbents,
+        )
+    if problem != 1:
+        raise ValueError(f"unknown problem {problem!r} (expected 1 or 2)")
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
     if objective not in OBJECTIVES:

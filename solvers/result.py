@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from enum import Enum
 from typing import Any
 
-from ..model import CheckReport, Instance, check
+from ..model import CheckReport, Instance, Turning, check
 
 
 class Status(str, Enum):
@@ -23,6 +23,10 @@ class Status(str, Enum):
 def same_length(a: float, b: float) -> bool:
     """Whether two lengths (m) agree to the exact methods' tolerance (1e-9 relative, 1e-6 m)."""
     return abs(a - b) <= 1e-9 * max(abs(a), abs(b)) + 1e-6
+
+
+class CertificationError(RuntimeError):
+    """The two exact methods disagree: one of them has a bug."""
 
 
 class CheckerRejected(RuntimeError):
@@ -44,6 +48,11 @@ class FrontPoint:
         method), ``FEASIBLE`` or ``TIME_LIMIT`` if only a bound is known.
     bound
         Best proved lower bound (m) on the length with at most ``corrections`` corrections.
+    lower_bound
+        Problem 2 only: the Problem 1 optimum with at most ``corrections`` corrections, the
+        chord relaxation's bound on the flown length.
+    sequences
+        Problem 2 only: sequences with at most ``corrections`` corrections flown under turning.
     """
 
     corrections: int
@@ -52,6 +61,8 @@ class FrontPoint:
     status: Status
     bound: float
     report: CheckReport = field(repr=False, compare=False)
+    lower_bound: float | None = None
+    sequences: int | None = None
 
     @property
     def gap(self) -> float:
@@ -60,7 +71,7 @@ class FrontPoint:
 
     def as_dict(self) -> dict[str, Any]:
         """A JSON-ready mapping."""
-        return {
+        out = {
             "corrections": self.corrections,
             "length": self.length,
             "path": list(self.path),
@@ -68,19 +79,35 @@ class FrontPoint:
             "bound": self.bound,
             "gap": self.gap,
         }
+        if self.lower_bound is not None:
+            out["lower_bound"] = self.lower_bound
+            out["chord_length"] = self.report.chord_length
+        if self.sequences is not None:
+            out["sequences"] = self.sequences
+        return out
 
 
 def certified_point(
-    instance: Instance, path: list[int], status: Status, bound: float, method: str
+    instance: Instance,
+    path: list[int],
+    status: Status,
+    bound: float,
+    method: str,
+    *,
+    turning: Turning | None = None,
+    lower_bound: float | None = None,
+    sequences: int | None = None,
 ) -> FrontPoint:
     """Pass ``path`` (point numbers) through the checker and build its front point.
+
+    With ``turning`` the path is checked as a Problem 2 path flown under it.
 
     Raises
     ------
     CheckerRejected
         If the checker finds the path infeasible: ``method`` has a bug.
     """
-    report = check(instance, path)
+    report = check(instance, path, problem=1 if turning is None else 2, turning=turning)
     if not report.feasible:
         raise CheckerRejected(
             f"{method} returned path {list(path)} that the checker rejects: "
@@ -93,6 +120,8 @@ def certified_point(
         status,
         min(bound, report.length),
         report,
+        lower_bound,
+        sequences,
     )
 
 
@@ -109,6 +138,8 @@ class Result:
         nothing about the instance).
     stats
         Method-specific counters (labels, nodes, solves).
+    problem
+        1, or 2 with ``turning`` the settings the front was flown under.
     """
 
     instance: str
@@ -119,6 +150,8 @@ class Result:
     runtime: float
     reason: str | None = None
     stats: dict[str, Any] = field(default_factory=dict)
+    problem: int = 1
+    turning: Turning | None = None
 
     @property
     def feasible(self) -> bool:
@@ -127,9 +160,9 @@ class Result:
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON object printed by ``uavplan solve --json``."""
-        return {
+        out = {
             "instance": self.instance,
-            "problem": 1,
+            "problem": self.problem,
             "method": self.method,
             "objective": self.objective,
             "status": self.status.value,
@@ -138,6 +171,9 @@ class Result:
             "runtime_s": self.runtime,
             "stats": self.stats,
         }
+        if self.turning is not None:
+            out["turning"] = self.turning.as_dict()
+        return out
 
     def proved_by(self, point: FrontPoint) -> list[str]:
         """The exact methods that proved ``point`` optimal (none if it is not proved)."""
@@ -147,7 +183,13 @@ class Result:
 
     def summary(self) -> str:
         """The front as a table, for humans."""
-        head = f"{self.instance}: Problem 1, method {self.method}, objective {self.objective}"
+        head = (
+            f"{self.instance}: Problem {self.problem}, method {self.method}, "
+            f"objective {self.objective}"
+        )
+        if self.turning is not None:
+            head += f"\n{self.turning.describe()}; length is the flown length, lower bound the "
+            head += "Problem 1 optimum (chords)"
         if not self.front:
             what = (
                 "infeasible"
@@ -155,15 +197,21 @@ class Result:
                 else f"no path found ({self.status.value})"
             )
             return f"{head}\n{what}: {self.reason}"
+        turning = self.turning is not None
+        extra = f"  {'lower bound':>14}  {'sequences':>9}" if turning else ""
         rows = [
-            f"{'corrections':>11}  {'length (m)':>14}  {'bound (m)':>14}  {'status':<10}  "
-            f"{'proved by':<10}  path"
+            f"{'corrections':>11}  {'length (m)':>14}  {'bound (m)':>14}{extra}  "
+            f"{'status':<10}  {'proved by':<10}  path"
         ]
         for p in self.front:
             bound = f"{p.bound:14.4f}" if math.isfinite(p.bound) else f"{'-':>14}"
             proof = "+".join(self.proved_by(p)) or "-"
+            more = ""
+            if turning:
+                lb = p.lower_bound if p.lower_bound is not None else math.nan
+                more = f"  {lb:14.4f}  {p.sequences if p.sequences is not None else '-':>9}"
             rows.append(
-                f"{p.corrections:>11}  {p.length:14.4f}  {bound}  {p.status.value:<10}  "
+                f"{p.corrections:>11}  {p.length:14.4f}  {bound}{more}  {p.status.value:<10}  "
                 f"{proof:<10}  " + "-".join(map(str, p.path))
             )
         tail = f"status {self.status.value}, runtime {self.runtime:.2f} s"

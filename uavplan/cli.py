@@ -1,5 +1,8 @@
 """The ``uavplan`` command line: solve, compare, check, convert, generate and bench.
 
+``--problem 2`` (solve, compare, check) flies every leg under a turning radius: ``--radius``,
+``--heading-at-a`` and ``--turn-model`` say how (see :mod:`uavplan.model.turning`).
+
 Exit codes: 0 success (``check``: feasible); 1 no path (``solve``: infeasible, none found
 within the time limit, or none found by a heuristic) or an infeasible path (``check``); 2 bad
 input or usage (one line on stderr, nothing written); 3 a method returned a path the checker
@@ -26,9 +29,11 @@ from .heuristics.run import RANDOMISED
 from .heuristics.warm import WARM_SOURCES, warm_paths
 from .model import (
     DATASET_PARAMETERS,
+    TURN_MODELS,
     Instance,
     InstanceError,
     ParameterError,
+    Turning,
     check,
     generate,
     load,
@@ -76,22 +81,53 @@ def _add_instance_args(p: argparse.ArgumentParser) -> None:
         g.add_argument(f"--{name}", type=float, metavar="X")
 
 
+def _add_problem_args(p: argparse.ArgumentParser, what: str) -> None:
+    g = p.add_argument_group("problem")
+    g.add_argument(
+        "--problem",
+        type=int,
+        choices=[1, 2],
+        default=1,
+        help=f"1: straight legs; 2: {what} under a minimum turning radius (default: 1)",
+    )
+    g.add_argument(
+        "--radius",
+        type=float,
+        metavar="M",
+        help="Problem 2: minimum turning radius in metres (default: the instance's, 200)",
+    )
+    g.add_argument(
+        "--heading-at-a",
+        metavar="free|X,Y,Z",
+        help="Problem 2: the heading at A, free (the first leg is straight) or a direction "
+        "vector (default: free)",
+    )
+    g.add_argument(
+        "--turn-model",
+        choices=TURN_MODELS,
+        help="Problem 2: geometric (turn on the circle, then straight) or paper (its Eqs. "
+        "23-26) (default: geometric)",
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``uavplan``."""
     parser = _Parser(prog="uavplan", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     s = sub.add_parser(
-        "solve", help="Problem 1: the exact front (label-setting, MILP or both) or a heuristic"
+        "solve", help="the exact front (label-setting, MILP or both) or a heuristic's path"
     )
     _add_instance_args(s)
+    _add_problem_args(s, "every leg flown")
     s.add_argument(
         "--method",
         choices=(*METHODS, *HEURISTICS),
         default="label",
-        help="label: label-setting; milp: the MILP on --backend; certify: both, "
-        "which must agree; ga / ga-traditional: the improved adaptive / traditional GA; "
-        "astar / astar-basic: the improved sparse / basic A* (default: label)",
+        help="label: label-setting (Problem 2: label enumeration); milp: the MILP on "
+        "--backend (Problem 2: no-good enumeration); certify: both, which must agree; "
+        "ga / ga-traditional: the improved adaptive / traditional GA; astar / astar-basic: "
+        "the improved sparse / basic A* (default: label)",
     )
     s.add_argument(
         "--objective",
@@ -141,9 +177,8 @@ def build_parser() -> argparse.ArgumentParser:
     mip.add_argument(
         "--warm",
         choices=WARM,
-        default="cutoff",
         help="how incumbents are used: cutoff (strict cutoff + arc elimination), hint (MIP "
-        "start + cutoff + elimination) or off (default: cutoff)",
+        "start + cutoff + elimination) or off (default: cutoff; Problem 1 only)",
     )
     stop = s.add_argument_group("stopping criteria")
     stop.add_argument("--time-limit", type=float, metavar="S", help="wall-clock seconds")
@@ -155,7 +190,7 @@ def build_parser() -> argparse.ArgumentParser:
         "compare", help="the heuristics against the exact front: methods x seeds, one table"
     )
     _add_instance_args(m)
-    m.add_argument("--problem", type=int, choices=[1], default=1, help="the problem (default: 1)")
+    _add_problem_args(m, "every leg flown")
     m.add_argument(
         "--seeds", type=int, default=10, metavar="N", help="seeds 0..N-1 of the GAs (default: 10)"
     )
@@ -178,6 +213,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("check", help="check a path with the independent checker")
     _add_instance_args(c)
+    _add_problem_args(c, "the path flown")
     c.add_argument("--path", required=True, help="point numbers, comma-separated: 0,503,...,612")
     c.add_argument("--json", action="store_true")
 
@@ -236,6 +272,35 @@ def build_parser() -> argparse.ArgumentParser:
 def _instance(args: argparse.Namespace) -> Instance:
     overrides = {k: getattr(args, k) for k in REQUIRED_PARAMETERS if getattr(args, k) is not None}
     return load(args.instance, params=args.params, **overrides)
+
+
+def _turning(args: argparse.Namespace, instance: Instance) -> Turning | None:
+    """The Problem 2 settings from the command line (``None`` for Problem 1)."""
+    given = {
+        "--radius": args.radius,
+        "--heading-at-a": args.heading_at_a,
+        "--turn-model": args.turn_model,
+    }
+    if args.problem == 1:
+        for flag, value in given.items():
+            if value is not None:
+                raise UsageError(f"{flag}: only used with --problem 2")
+        return None
+    radius = instance.params.turning_radius if args.radius is None else args.radius
+    if not (math.isfinite(radius) and radius > 0):
+        raise UsageError(f"--radius: must be a positive number of metres, got {args.radius!r}")
+    heading = None
+    text = args.heading_at_a
+    if text is not None and text.strip().lower() != "free":
+        try:
+            heading = tuple(float(x) for x in text.split(","))
+        except ValueError:
+            heading = ()
+        if len(heading) != 3 or not all(math.isfinite(x) for x in heading):
+            raise UsageError(f"--heading-at-a: expected free or X,Y,Z, got {text!r}")
+        if not any(heading):
+            raise UsageError("--heading-at-a: the heading must not be the zero vector")
+    return Turning(radius, heading, args.turn_model or "geometric")  # type: ignore[arg-type]
 
 
 def _writable(path: str, suffix: str) -> None:
@@ -326,19 +391,33 @@ def _solve(args: argparse.Namespace) -> int:
         raise UsageError("--preference: only used with --objective weighted or a GA")
     if args.method == "certify" and args.start == "label":
         raise UsageError("--start: certify keeps the MILP independent of label-setting; use greedy")
+    if args.problem == 2 and not heuristic:
+        if args.warm is not None:
+            raise UsageError("--warm: Problem 1 only (Problem 2's MILP enumerates with cuts)")
+        if args.start not in ("greedy", *WARM_SOURCES):
+            raise UsageError(
+                "--start: Problem 2 takes greedy (its own beam search) or a heuristic's paths "
+                f"({', '.join(WARM_SOURCES)})"
+            )
+        if args.method != "label" and args.backend == "cvxpy":
+            raise UsageError(
+                "--backend: cvxpy cannot add no-good cuts; Problem 2's MILP enumeration runs "
+                "on highs, ortools-scip or ortools-cpsat"
+            )
     weights = _parse_weights(args.weights) if args.weights is not None else WEIGHT_ROWS["length"]
     if args.plot:
         _writable(args.plot, ".png")
     instance = _instance(args)
+    turning = _turning(args, instance)
     progress = _progress(args.quiet)
 
     if heuristic:
-        result = _run_heuristic(args, instance, weights)
+        result = _run_heuristic(args, instance, weights, turning)
     else:
         start, incumbents = args.start, []
         if start in WARM_SOURCES:
             progress(f"{start} heuristic for the first incumbents ...")
-            start, incumbents = "none", warm_paths(instance, args.start)
+            start, incumbents = "none", warm_paths(instance, args.start, turning=turning)
         result = solve(
             instance,
             method=args.method,
@@ -348,9 +427,11 @@ def _solve(args: argparse.Namespace) -> int:
             backend=args.backend,
             formulation=args.formulation,
             start=start,
-            warm=args.warm,
+            warm=args.warm or "cutoff",
             preference=args.preference,
             incumbents=incumbents,
+            problem=args.problem,
+            turning=turning,
         )
     if args.plot and result.front:
         from .plotting import plot_paths
@@ -358,7 +439,8 @@ def _solve(args: argparse.Namespace) -> int:
         plot_paths(
             instance,
             [p.report for p in result.front],
-            f"{instance.name}: Problem 1 {'path' if heuristic else 'front'} ({result.method})",
+            f"{instance.name}: Problem {args.problem} {'path' if heuristic else 'front'} "
+            f"({result.method})",
             args.plot,
         )
     if args.json:
@@ -375,8 +457,13 @@ def _solve(args: argparse.Namespace) -> int:
                 f"{100 * g['weighted_gap']:.3f} % above the best"
             )
         if result.status is Status.OPTIMAL:
+            both = (
+                "label-setting and the MILP"
+                if args.problem == 1
+                else "the label and MILP enumerations"
+            )
             how = (
-                "certified: label-setting and the MILP agree on every point"
+                f"certified: {both} agree on every point"
                 if result.method == "certify"
                 else f"proved optimal by {result.method}; --method certify cross-checks it with "
                 "the other exact method"
@@ -388,7 +475,10 @@ def _solve(args: argparse.Namespace) -> int:
 
 
 def _run_heuristic(
-    args: argparse.Namespace, instance: Instance, weights: tuple[float, float, float]
+    args: argparse.Namespace,
+    instance: Instance,
+    weights: tuple[float, float, float],
+    turning: Turning | None,
 ) -> Result:
     generations = args.generations or GENERATIONS
     preference = PREFERENCE if args.preference is None else args.preference
@@ -418,10 +508,11 @@ def _run_heuristic(
             weights=weights,
             time_limit=args.time_limit,
             on_generation=tick,
+            turning=turning,
         )
     result = run.to_result(instance, "weighted" if ga else "astar")
     if result.front:
-        exact = solve(instance, "label")
+        exact = solve(instance, "label", problem=args.problem, turning=turning)
         g = gaps(instance, result.front[0], exact.front, preference)
         result.stats["exact"] = {**dataclasses.asdict(g), "exact_runtime_s": exact.runtime}
     return result
@@ -447,8 +538,10 @@ def _compare(args: argparse.Namespace) -> int:
     instance = _instance(args)
     progress = _progress(args.quiet)
 
+    turning = _turning(args, instance)
     runs, exact = compare(
         instance,
+        turning=turning,
         seeds=args.seeds,
         preference=args.preference,
         generations=args.generations,
@@ -478,6 +571,8 @@ def _compare(args: argparse.Namespace) -> int:
             f"({args.seeds} seeds for the GAs, α = {args.preference:g}); gap = (L - L*(k)) / "
             "L*(k), L*(k) the exact shortest with at most k corrections"
         )
+        if turning is not None:
+            print(f"{turning.describe()}; lengths are flown lengths")
         print(table.to_string(index=False, formatters=_COMPARE_FORMATS))
         if args.csv:
             print(f"runs written to {args.csv}")
@@ -487,7 +582,8 @@ def _compare(args: argparse.Namespace) -> int:
 def _check(args: argparse.Namespace) -> int:
     path = _parse_path(args.path)
     instance = _instance(args)
-    report = check(instance, path)
+    turning = _turning(args, instance)
+    report = check(instance, path, problem=args.problem, turning=turning)
     if args.json:
         print(_json(report.as_dict()))
     else:

@@ -8,6 +8,9 @@ Gaps of a heuristic point (k corrections, length L) against the exact front
     * ``weighted_gap`` -- ``(F - F*) / F*`` for the Eq. 14 value F at the preference α, F* the
       smallest F over the front (every minimiser of F is a front point).
 
+With ``turning`` (Problem 2) the heuristics fly their legs under it and are measured against
+the certified Problem 2 front (label enumeration); lengths are flown lengths.
+
 A heuristic with fewer corrections than the front's fewest, or shorter than ``L*(k)`` beyond
 the exact methods' tolerance, would contradict the proved front: :func:`gaps` raises
 :class:`~uavplan.solvers.CertificationError` (one of the methods has a bug).
@@ -26,7 +29,7 @@ import pandas as pd
 from .heuristics import HEURISTICS, WEIGHT_ROWS, HeuristicResult, run_heuristic
 from .heuristics.ga import GENERATIONS, POPULATION, PREFERENCE
 from .heuristics.run import RANDOMISED
-from .model import Instance
+from .model import Instance, Turning
 from .solvers import CertificationError, FrontPoint, Result, eq14_weights, same_length, solve
 
 
@@ -106,20 +109,25 @@ def compare(
     population: int = POPULATION,
     exact: Result | None = None,
     progress: Callable[[str], None] | None = None,
+    turning: Turning | None = None,
 ) -> tuple[pd.DataFrame, Result]:
     """Run every entry (randomised ones once per seed 0..seeds-1) and measure the gaps.
+
+    With ``turning`` everything is Problem 2, flown under it.
 
     Returns
     -------
     runs, exact
         One row per run (``method, seed, found, corrections, length, exact_length, gap,
         extra_corrections, weighted_gap, at_optimum, runtime_s, iterations, path``) and the
-        exact front (label-setting) it is measured against.
+        exact front (label-setting, or label enumeration for Problem 2) it is measured
+        against.
     """
     if seeds < 1:
         raise ValueError("seeds must be at least 1")
     say = progress or (lambda _msg: None)
-    exact = exact or solve(instance, "label")
+    problem = 1 if turning is None else 2
+    exact = exact or solve(instance, "label", problem=problem, turning=turning)
     rows: list[dict[str, Any]] = []
     for entry in entries or default_entries():
         if entry.method not in HEURISTICS:
@@ -134,6 +142,7 @@ def compare(
                 generations=generations,
                 population=population,
                 weights=entry.weights,
+                turning=turning,
             )
             run = entry.label if seed is None else f"{entry.label} seed {seed}"
             say(f"{run}: {_said(res)} in {time.perf_counter() - began:.2f} s")

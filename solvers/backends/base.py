@@ -122,6 +122,19 @@ class Backend(ABC):
     def solve(self, request: SolveRequest) -> MilpSolve:
         """Solve the loaded model under ``request``."""
 
+    def add_no_good(self, columns: np.ndarray) -> None:
+        """Add the row ``sum(x[columns]) <= len(columns) - 1`` to the model for good.
+
+        ``columns`` are arc columns of one path; the row removes that path (and any solution
+        using all its arcs) from every later solve. Used to enumerate paths (Problem 2).
+
+        Raises
+        ------
+        NotImplementedError
+            If this backend cannot add rows to its loaded model.
+        """
+        raise NotImplementedError(f"the {self.name} backend does not take no-good cuts")
+
     def say(self, message: str) -> None:
         """Forward a progress line, if anyone listens."""
         if self.progress is not None:

@@ -109,6 +109,11 @@ class CpSatBackend(Backend):
             else:
                 self.base.add(expr <= math.ceil(bound * scale))
 
+    def add_no_good(self, columns: np.ndarray) -> None:
+        """Add ``sum(x[columns]) <= len(columns) - 1`` to the base model (exact in integers)."""
+        cols = np.asarray(columns).tolist()
+        self.base.add(sum(self.vars[j] for j in cols) <= len(cols) - 1)
+
     def _on_log(self, line: str) -> None:
         if _progress_line(line):
             self.say(f"CP-SAT {line.strip()}")

@@ -121,6 +121,13 @@ class HighsBackend(Backend):
             f"bound {out.mip_dual_bound:.6g}  nodes {out.mip_node_count}"
         )
 
+    def add_no_good(self, columns: np.ndarray) -> None:
+        """Add ``sum(x[columns]) <= len(columns) - 1`` (``Highs.addRow``)."""
+        cols = np.asarray(columns, dtype=np.int32)
+        self.highs.addRow(
+            -highspy.kHighsInf, float(cols.size - 1), cols.size, cols, np.ones(cols.size)
+        )
+
     def solve(self, request: SolveRequest) -> MilpSolve:
         """Solve under ``request`` (see :class:`~uavplan.solvers.backends.base.SolveRequest`)."""
         h, data = self.highs, self.data

@@ -66,6 +66,13 @@ class ScipBackend(Backend):
         self.length_row = self.model.get_linear_constraint(data.length_row)
         self._fixed = np.zeros(data.n_arcs, dtype=bool)
 
+    def add_no_good(self, columns: np.ndarray) -> None:
+        """Add ``sum(x[columns]) <= len(columns) - 1`` to the MathOpt model."""
+        cols = np.asarray(columns).tolist()
+        self.model.add_linear_constraint(
+            mathopt.LinearSum(self.vars[j] for j in cols) <= len(cols) - 1, name="no-good"
+        )
+
     def solve(self, request: SolveRequest) -> MilpSolve:
         """Solve under ``request`` (see :class:`~uavplan.solvers.backends.base.SolveRequest`)."""
         data, model = self.data, self.model

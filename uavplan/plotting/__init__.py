@@ -1,4 +1,9 @@
-"""Figures: the points and paths in 3-D, and the error sawtooth along each path."""
+"""Figures: the points and paths in 3-D, and the error sawtooth along each path.
+
+A Problem 2 path (a report of ``check(..., problem=2)``) is drawn as flown: each leg's turning
+arc, then its straight part (:func:`flown_polyline`). The paper's turning model has no
+geometry -- only a length -- so its legs are drawn as chords.
+"""
 
 from __future__ import annotations
 
@@ -10,6 +15,7 @@ import numpy as np  # noqa: E402
 
 from ..model import CheckReport, Instance, Kind  # noqa: E402
 from ..model.files import atomic_path  # noqa: E402
+from ..model.turning import arc_points, turn_leg  # noqa: E402
 
 _STYLE = {
     Kind.VERTICAL: dict(c="tab:blue", s=4, label="vertical correction"),
@@ -36,6 +42,28 @@ def sawtooth(report: CheckReport) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.array(s), np.array(v), np.array(h)
 
 
+def flown_polyline(instance: Instance, report: CheckReport, samples: int = 24) -> np.ndarray:
+    """The points (m) along a checked path as flown: arcs sampled, straight parts as segments.
+
+    For Problem 1, and for the paper's turning model, the polyline is the chords.
+    """
+    rows = [instance.row_of(p) for p in report.path]
+    coords = instance.coords
+    turning = report.turning
+    if turning is None or turning.model != "geometric":
+        return coords[rows].astype(float)
+    out = [coords[rows[0]].astype(float)]
+    heading = turning.heading
+    for a, b in zip(rows, rows[1:]):
+        p, q = tuple(coords[a]), tuple(coords[b])
+        leg = turn_leg(p, heading, q, turning.radius)
+        if heading is not None and leg.arc > 0.0:
+            out.extend(arc_points(p, heading, leg, samples)[1:])
+        out.append(coords[b].astype(float))
+        heading = leg.heading
+    return np.array(out)
+
+
 def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path: str) -> None:
     """Draw the instance, the given checked paths and their error sawtooth into a PNG file.
 
@@ -49,7 +77,7 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
         sel = instance.kinds == kind
         ax.scatter(xyz[sel, 0], xyz[sel, 1], xyz[sel, 2], depthshade=False, **style)
     for report in reports:
-        pts = xyz[[instance.row_of(p) for p in report.path]]
+        pts = flown_polyline(instance, report) / 1000.0
         ax.plot(
             pts[:, 0],
             pts[:, 1],

@@ -1,0 +1,243 @@
+r"""Exact Problem 2 by MILP: the Problem 1 model with a length cut and no-good cuts.
+
+The same relaxation as :mod:`uavplan.solvers.turning` -- a sequence feasible under turning is
+feasible in Problem 1 with a Problem 1 length no larger -- reached through the MILP instead of
+labels, so that the two routes share no search code and can certify each other.
+
+Enumeration
+    ``enumerate(cap, limit)`` repeatedly solves the Problem 1 MILP (:mod:`uavplan.model.
+    formulation`): minimise the chord length with at most ``cap`` corrections, under the length
+    cut ``length <= limit`` (as the length row, the objective cutoff and the arcs eliminated by
+    the bounds of :meth:`MilpData.removable`). Each solution is a sequence: it is flown under
+    turning by the *checker* (:func:`uavplan.model.check` with ``problem=2``), counted as
+    examined, and removed for good by the no-good cut :math:`\sum_{(i,j) \in S} x_{ij} \le
+    |S| - 1` over its arcs S (no other path uses all of them, so exactly that path goes). A
+    solution feasible under turning updates the upper bounds, which may lower ``limit``. The
+    loop ends when the MILP is infeasible: every sequence within the cut has then been
+    examined. (A solve stopped by the time limit still yields a sequence to examine; only the
+    final infeasibility proves anything.)
+
+Driver
+    1. The Problem 1 front by :func:`~uavplan.solvers.milp.milp_front`: the lower bound
+       :math:`L_1^*(k)` of every budget and the fewest corrections :math:`k_1`. Its paths are
+       examined first (and cut).
+    2. For :math:`k = k_1, k_1 + 1, \dots`: ``enumerate(k, U(k))``, with :math:`U(k)` the
+       shortest known flown length with at most k corrections (infinite while none is known:
+       then every Problem 1 sequence with at most k corrections is examined). Afterwards
+       :math:`U(k)` is the optimum with at most k corrections: a sequence shorter under turning
+       is shorter in Problem 1, so it was cut, that is examined.
+    3. The first time :math:`U(k)` is finite, ``enumerate(cap, G - tol)`` with G the shortest
+       known flown length at any count, lowered as better paths are found: at its end G is the
+       shortest flown length of all, and step 2 stops at the first k with :math:`U(k) = G`.
+
+    Tolerances are the package's (1e-9 relative + 1e-6 m): limits are loosened by it in
+    step 2 and tightened by it in step 3, so ties within it count as equal, as in the label
+    route.
+
+Cost
+    One MILP solve per sequence examined, plus one proving solve per budget. The band between
+    the Problem 1 and Problem 2 optima is narrow in the geometric model (tens of metres on
+    the reference data), so few sequences fall in it. The paper's turning model inflates
+    every leg, the band becomes thousands of kilometres of sequences wide, and this route
+    stops at ``max_sequences`` with status ``feasible``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+from ..model import Instance, check
+from ..model.formulation import build_milp, loosen, removable_by
+from ..model.turning import Turning
+from .backends import SolveRequest, make_backend
+from .labeling import _Known, _pareto
+from .milp import LENGTH, milp_front
+from .result import CheckerRejected, Status
+from .turning import TurningFront, TurningPoint, TurningStats, _Relaxed
+
+MAX_SEQUENCES = 2000
+"""Default cap on the sequences (MILP solutions) the enumeration examines."""
+
+
+def _tol(length: float) -> float:
+    return 1e-9 * abs(length) + 1e-6
+
+
+class _Enumeration:
+    """The loaded MILP with its cuts, the known paths and the counters."""
+
+    def __init__(
+        self,
+        instance: Instance,
+        turning: Turning,
+        backend: str,
+        formulation: str,
+        deadline: float,
+        max_sequences: int,
+        say: Callable[[str], None],
+    ) -> None:
+        self.instance, self.turning, self.deadline = instance, turning, deadline
+        self.max_sequences, self.say = max_sequences, say
+        self.data = build_milp(instance, formulation)
+        self.backend = make_backend(backend, instance, self.data)
+        self.bounds = self.data.arc_bounds(instance)
+        self.known = _Known()
+        self.examined: list[int] = []  # corrections of every sequence examined
+        self.solves = 0
+        self.solve_seconds = 0.0
+
+    def examine(self, rows: list[int], source: str) -> None:
+        """Fly ``rows`` under turning with the checker, keep it if feasible, and cut it."""
+        ids = self.instance.ids_of(rows)
+        straight = check(self.instance, ids)
+        if not straight.feasible:
+            raise CheckerRejected(
+                f"{source} returned path {ids}, infeasible even in Problem 1: "
+                f"{straight.first_violation}"
+            )
+        report = check(self.instance, ids, problem=2, turning=self.turning)
+        self.examined.append(report.corrections)
+        if report.feasible:
+            self.known.add(report.corrections, report.length, rows)
+        self.backend.add_no_good(self.data.arc_columns(self.instance, rows))
+
+    def run(self, cap: float, limit: Callable[[], float]) -> str | None:
+        """Examine every uncut sequence with at most ``cap`` corrections and chord length at
+        most ``limit()``; return why it stopped early, or ``None`` when the MILP proved none
+        is left."""
+        while True:
+            left = self.deadline - time.perf_counter()
+            if left <= 0:
+                return "time limit reached"
+            if len(self.examined) >= self.max_sequences:
+                return f"more than {self.max_sequences} sequences to examine"
+            bound = limit()
+            fixed = removable_by(self.bounds, bound, cap)
+            request = SolveRequest(
+                weights=LENGTH,
+                max_corrections=cap,
+                max_length=bound,
+                cutoff=bound,
+                fixed_zero=fixed,
+                time_limit=None if math.isinf(left) else left,
+            )
+            s = self.backend.solve(request)
+            self.solves += 1
+            self.solve_seconds += s.runtime
+            if s.status == "infeasible":
+                return None
+            if s.x is None:
+                return "time limit reached"
+            rows = self.data.path_rows(s.x, self.instance.start)
+            self.examine(rows, "the MILP")
+
+
+def milp_turning_front(
+    instance: Instance,
+    turning: Turning,
+    *,
+    backend: str = "highs",
+    formulation: str = "arc-flow",
+    max_corrections: int | None = None,
+    time_limit: float | None = None,
+    max_sequences: int = MAX_SEQUENCES,
+    progress: Callable[[str], None] | None = None,
+    incumbents: Sequence[Sequence[int]] = (),
+) -> TurningFront:
+    """Compute the exact Problem 2 front by MILP enumeration (module docstring).
+
+    Parameters
+    ----------
+    instance, turning
+        The instance and how its legs are flown.
+    backend, formulation
+        The MILP backend (one that takes no-good cuts: ``highs``, ``ortools-scip`` or
+        ``ortools-cpsat``) and formulation.
+    max_corrections
+        Only paths with at most this many corrections.
+    time_limit
+        Wall-clock limit in seconds, the Problem 1 front included.
+    max_sequences
+        Sequences the enumeration may examine before it stops unfinished.
+    progress
+        Receives one line per stage.
+    incumbents
+        Row sequences known to be feasible under ``turning`` (each is examined first).
+    """
+    began = time.perf_counter()
+    deadline = began + (math.inf if time_limit is None else time_limit)
+    say = progress or (lambda _msg: None)
+    stats = TurningStats()
+    relax_result = milp_front(
+        instance, "pareto", backend=backend, formulation=formulation, time_limit=time_limit
+    )
+    stats.relaxation_seconds = time.perf_counter() - began
+    relax = [
+        (p.corrections, p.length)
+        for p in relax_result.front
+        if max_corrections is None or p.corrections <= max_corrections
+    ]
+    if relax_result.status is Status.TIME_LIMIT:
+        return TurningFront([], False, relax, stats, "time limit reached in the relaxation")
+    if not relax:
+        return TurningFront([], True, relax, stats, "Problem 1 is infeasible")
+    say(f"Problem 1 front by MILP in {stats.relaxation_seconds:.2f} s: {relax}")
+    relaxed = _Relaxed(relax)
+    cap = math.inf if max_corrections is None else float(max_corrections)
+    t0 = time.perf_counter()
+    run = _Enumeration(instance, turning, backend, formulation, deadline, max_sequences, say)
+    for path in incumbents:
+        report = check(instance, instance.ids_of(list(path)), problem=2, turning=turning)
+        if not report.feasible:
+            raise CheckerRejected(
+                f"a given incumbent {list(report.path)} is infeasible under turning: "
+                f"{report.violations[0]}"
+            )
+        run.examine(list(path), "a given incumbent")
+    for p in relax_result.front:
+        if p.corrections <= cap:
+            run.examine([instance.row_of(i) for i in p.path], "the Problem 1 MILP")
+    top = 10**9 if math.isinf(cap) else int(cap)
+
+    def within(q: int) -> Callable[[], float]:
+        def limit() -> float:
+            u = float(run.known(q))
+            return loosen(u) if math.isfinite(u) else math.inf
+
+        return limit
+
+    def below_shortest() -> float:
+        g = float(run.known(top))
+        return g - _tol(g) if math.isfinite(g) else math.inf
+
+    k = relaxed.fewest
+    stopped = run.run(float(k), within(k))
+    if stopped is None:
+        # Whatever the count: the shortest flown length G, or proof that no sequence flies.
+        stopped = run.run(cap, below_shortest)
+    while stopped is None:
+        best_k, overall = float(run.known(k)), float(run.known(top))
+        say(
+            f"  at most {k} corrections: "
+            + ("nothing flies" if math.isinf(best_k) else f"{best_k:.4f} m")
+            + f" ({len(run.examined)} sequences examined, {run.solves} MILP solves)"
+        )
+        if math.isinf(overall) or best_k - overall <= _tol(overall):
+            break
+        k += 1
+        stopped = run.run(float(k), within(k))
+    stats.search_seconds = time.perf_counter() - t0
+    counts = np.bincount(np.asarray(run.examined, dtype=np.int64), minlength=1)
+    stats.sequences = counts.tolist()
+    stats.milp_solves, stats.milp_seconds = run.solves, run.solve_seconds
+    stats.upper_bound_paths = len(relax_result.front) + len(incumbents)
+    front = _pareto(run.known.points)
+    points = [
+        TurningPoint(q, length, rows, relaxed(q), stats.sequences_upto(q))
+        for q, length, rows in front
+    ]
+    return TurningFront(points, stopped is None, relax, stats, stopped)
