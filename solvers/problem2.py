@@ -141,6 +141,8 @@ def solve_turning(
         reason = "; ".join(f"{name}: {runs[name].reason}" for name in unfinished)
         timed = any("time limit" in (runs[name].reason or "") for name in unfinished)
         status = Status.TIME_LIMIT if timed else Status.FEASIBLE
+        if not points and not timed:
+            status = Status.NOT_FOUND  # stopped before any path flew: that proves nothing
         return _result(instance, turning, method, objective, points, status, began, reason, stats)
     if not points:
         why = raw.reason

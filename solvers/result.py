@@ -135,7 +135,8 @@ class Result:
         ``OPTIMAL`` if every front point is proved and the front is complete, ``TIME_LIMIT`` if
         the time limit stopped the method, ``INFEASIBLE`` if no path exists (see ``reason``);
         a heuristic reports ``FEASIBLE``, or ``NOT_FOUND`` when it found no path (which proves
-        nothing about the instance).
+        nothing about the instance); so does a Problem 2 enumeration stopped by its label or
+        sequence limit.
     stats
         Method-specific counters (labels, nodes, solves).
     problem

@@ -155,8 +155,10 @@ class _Flight:
         self.vlim[self.vertical], self.hlim[self.vertical] = prm.alpha1, prm.alpha2
         self.vlim[horizontal], self.hlim[horizontal] = prm.beta1, prm.beta2
         self.needed = np.asarray(arcs.corrections_to_end)
-        # Every leg after point m is flown from a set heading and adds at least the excess.
-        self.lb = np.asarray(arcs.distance_to_end) + (self.needed + 1.0) * least_excess(turning)
+        self.lb = np.asarray(arcs.distance_to_end)
+        excess = least_excess(turning)
+        if excess:  # every leg after point m is flown from a set heading: each adds the excess
+            self.lb = self.lb + (self.needed + 1.0) * excess
         self.has_end = np.zeros(n, dtype=bool)
         self.has_end[arcs.tails[arcs.heads == instance.end]] = True
         self.start_heading = np.zeros(3) if turning.heading is None else np.array(turning.heading)

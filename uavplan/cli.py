@@ -100,7 +100,7 @@ def _add_problem_args(p: argparse.ArgumentParser, what: str) -> None:
         "--heading-at-a",
         metavar="free|X,Y,Z",
         help="Problem 2: the heading at A, free (the first leg is straight) or a direction "
-        "vector (default: free)",
+        "vector; write --heading-at-a=-1,0,0 when it starts with a minus (default: free)",
     )
     g.add_argument(
         "--turn-model",
