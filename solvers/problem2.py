@@ -154,7 +154,9 @@ def solve_turning(
             )
         else:
             why = f"{why}, so no path flies under turning either"
-        return _result(instance, turning, method, objective, [], Status.INFEASIBLE, began, why)
+        return _result(
+            instance, turning, method, objective, [], Status.INFEASIBLE, began, why, stats
+        )
     if objective == "min-corrections":
         points = points[:1]
     elif objective == "min-length":

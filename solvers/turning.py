@@ -236,7 +236,7 @@ def _search(
         np.zeros(1),
         np.zeros(1),
         flight.start_heading[None, :].copy(),
-        np.array([[start]]),
+        np.array([[start]], dtype=np.int32),
     )
     arrivals: list[tuple[int, float, list[int]]] = []
     k = 0
@@ -284,7 +284,7 @@ def _search(
         v = np.concatenate([p[3] for p in parts])
         h = np.concatenate([p[4] for p in parts])
         heading = np.concatenate([p[5] for p in parts])
-        path = np.concatenate([layer.path[src], head[:, None]], axis=1)
+        path = np.concatenate([layer.path[src], head[:, None].astype(np.int32)], axis=1)
         layer = _Layer(head, L, v, h, heading, path)
         if beam is not None and layer.node.size > beam:
             pick = np.lexsort((layer.L + flight.lb[layer.node], flight.needed[layer.node]))
