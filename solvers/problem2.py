@@ -149,8 +149,8 @@ def solve_turning(
         if why is None:
             n = sum(raw.stats.sequences)
             why = (
-                f"every sequence feasible in Problem 1 breaks a limit when flown under turning "
-                f"({n} sequences examined)"
+                "no sequence that is feasible in Problem 1 stays within the limits when flown "
+                f"under turning (exhaustive: {n} complete sequences examined)"
             )
         else:
             why = f"{why}, so no path flies under turning either"

@@ -202,7 +202,7 @@ def test_turning_can_make_a_feasible_instance_infeasible():
     turning = Turning(radius=50.0, heading=(-1.0, 0.0, 0.0))
     res = solve(inst, problem=2, turning=turning)
     assert res.status is Status.INFEASIBLE and not res.front
-    assert "breaks a limit when flown under turning" in res.reason
+    assert "stays within the limits when flown under turning" in res.reason
     none = solve(make_instance(BACK, Parameters(1, 1, 1, 1, 1, 1)), problem=2)
     assert none.status is Status.INFEASIBLE
 
