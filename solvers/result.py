@@ -209,8 +209,8 @@ class Result:
             proof = "+".join(self.proved_by(p)) or "-"
             more = ""
             if turning:
-                lb = p.lower_bound if p.lower_bound is not None else math.nan
-                more = f"  {lb:14.4f}  {p.sequences if p.sequences is not None else '-':>9}"
+                lb = f"{p.lower_bound:14.4f}" if p.lower_bound is not None else f"{'-':>14}"
+                more = f"  {lb}  {p.sequences if p.sequences is not None else '-':>9}"
             rows.append(
                 f"{p.corrections:>11}  {p.length:14.4f}  {bound}{more}  {p.status.value:<10}  "
                 f"{proof:<10}  " + "-".join(map(str, p.path))

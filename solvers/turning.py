@@ -23,7 +23,10 @@ The enumeration (the layered label machinery of :mod:`uavplan.solvers.labeling`)
       fewest corrections of any Problem 1 path -- and :math:`\ell(m)` the shortest chord
       length from m to B (a backward Dijkstra over the candidate arcs), the label is dropped
       when :math:`L + \ell(m) \ge U(q) + \text{tol}`, where :math:`U(q)` is the shortest known
-      path feasible under turning with at most q corrections.
+      path feasible under turning with at most q corrections. In the paper's model every leg
+      flown from a set heading adds at least :math:`(\pi - 2)R` to its chord (it needs
+      :math:`r_j \ge R`), and at least :math:`c(m) + 1` legs are left, so :math:`\ell(m)`
+      gains :math:`(c(m) + 1)(\pi - 2)R` there (:func:`~uavplan.model.turning.least_excess`).
 
     There is no dominance between labels: the future of a label depends on its heading, and two
     labels at one point with different headings are not comparable. The bound does the work.
@@ -41,8 +44,9 @@ Exactness
     :math:`L^* \ge L + \ell(m) \ge U(q)` (up to the tolerance that absorbs summation order),
     and a known path with at most :math:`q \le k^*` corrections is as short as P. Otherwise P
     itself arrives at B. Either way the Pareto filter of the arrivals and the known paths has
-    every front value. Every lower bound used is a chord bound, so the argument holds for any
-    turning model whose legs are at least their chords.
+    every front value. The bounds use only that legs are at least their chords (plus the
+    paper's least excess in its model), so the argument holds for any turning model with
+    that property.
 
 Upper bounds
     Before the exact search: the Problem 1 front's paths, flown under turning (each one whose
@@ -64,7 +68,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..model import Instance, Kind, check
+from ..model import CheckReport, Instance, Kind, check
 from ..model.turning import ARRAY_FUNCTIONS, Turning, least_excess
 from .labeling import BOUND_TOL, CHUNK_ARCS, _Known, _pareto, label_front
 from .result import CheckerRejected
@@ -185,6 +189,33 @@ class _Layer:
             self.node[idx], self.L[idx], self.v[idx], self.h[idx], self.heading[idx],
             self.path[idx],
         )  # fmt: skip
+
+
+def _no_straight_path(max_corrections: int | None) -> str:
+    cap = "" if max_corrections is None else f" with at most {max_corrections} corrections"
+    return f"no path satisfies the error limits even with straight legs (Problem 1{cap})"
+
+
+def checked_incumbents(
+    instance: Instance, turning: Turning, paths: Sequence[Sequence[int]]
+) -> list[CheckReport]:
+    """The Problem 2 checker's reports on given row sequences, all of which must fly.
+
+    Raises
+    ------
+    CheckerRejected
+        If one is infeasible under ``turning``: whatever produced it has a bug.
+    """
+    reports = []
+    for rows in paths:
+        report = check(instance, instance.ids_of(list(rows)), problem=2, turning=turning)
+        if not report.feasible:
+            raise CheckerRejected(
+                f"a given incumbent {list(report.path)} is infeasible under turning: "
+                f"{report.violations[0]}"
+            )
+        reports.append(report)
+    return reports
 
 
 def fly_rows(instance: Instance, turning: Turning, rows: Sequence[int]) -> tuple[bool, float]:
@@ -394,16 +425,10 @@ def turning_front(
     if not relaxation.complete:
         return TurningFront([], False, relax, stats, "time limit reached in the relaxation")
     if not relax:
-        return TurningFront([], True, relax, stats, "Problem 1 is infeasible")
+        return TurningFront([], True, relax, stats, _no_straight_path(max_corrections))
     relaxed = _Relaxed(relax)
     known = _Known()
-    for rows in upper_bounds:
-        report = check(instance, instance.ids_of(list(rows)), problem=2, turning=turning)
-        if not report.feasible:
-            raise CheckerRejected(
-                f"a given incumbent {list(report.path)} is infeasible under turning: "
-                f"{report.violations[0]}"
-            )
+    for rows, report in zip(upper_bounds, checked_incumbents(instance, turning, upper_bounds)):
         known.add(report.corrections, report.length, list(rows))
     for _, _, rows in relaxation.points:
         ok, length = fly_rows(instance, turning, rows)

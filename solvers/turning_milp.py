@@ -26,9 +26,10 @@ Driver
        then every Problem 1 sequence with at most k corrections is examined). Afterwards
        :math:`U(k)` is the optimum with at most k corrections: a sequence shorter under turning
        is shorter in Problem 1, so it was cut, that is examined.
-    3. The first time :math:`U(k)` is finite, ``enumerate(cap, G - tol)`` with G the shortest
-       known flown length at any count, lowered as better paths are found: at its end G is the
-       shortest flown length of all, and step 2 stops at the first k with :math:`U(k) = G`.
+    3. After the first budget, ``enumerate(cap, G - tol)`` with G the shortest known flown
+       length at any count (infinite while none is known), lowered as better paths are found:
+       at its end G is the shortest flown length of all -- or, still infinite, proves that no
+       sequence flies -- and step 2 stops at the first k with :math:`U(k) = G`.
 
     Tolerances are the package's (1e-9 relative + 1e-6 m): limits are loosened by it in
     step 2 and tightened by it in step 3, so ties within it count as equal, as in the label
@@ -57,7 +58,14 @@ from .backends import SolveRequest, make_backend
 from .labeling import _Known, _pareto
 from .milp import LENGTH, milp_front
 from .result import CheckerRejected, Status
-from .turning import TurningFront, TurningPoint, TurningStats, _Relaxed
+from .turning import (
+    TurningFront,
+    TurningPoint,
+    TurningStats,
+    _no_straight_path,
+    _Relaxed,
+    checked_incumbents,
+)
 
 MAX_SEQUENCES = 2000
 """Default cap on the sequences (MILP solutions) the enumeration examines."""
@@ -184,19 +192,14 @@ def milp_turning_front(
     if relax_result.status is Status.TIME_LIMIT:
         return TurningFront([], False, relax, stats, "time limit reached in the relaxation")
     if not relax:
-        return TurningFront([], True, relax, stats, "Problem 1 is infeasible")
+        return TurningFront([], True, relax, stats, _no_straight_path(max_corrections))
     say(f"Problem 1 front by MILP in {stats.relaxation_seconds:.2f} s: {relax}")
     relaxed = _Relaxed(relax)
     cap = math.inf if max_corrections is None else float(max_corrections)
     t0 = time.perf_counter()
     run = _Enumeration(instance, turning, backend, formulation, deadline, max_sequences, say)
+    checked_incumbents(instance, turning, incumbents)
     for path in incumbents:
-        report = check(instance, instance.ids_of(list(path)), problem=2, turning=turning)
-        if not report.feasible:
-            raise CheckerRejected(
-                f"a given incumbent {list(report.path)} is infeasible under turning: "
-                f"{report.violations[0]}"
-            )
         run.examine(list(path), "a given incumbent")
     for p in relax_result.front:
         if p.corrections <= cap:

@@ -287,3 +287,26 @@ def test_cli_compare_problem2():
     data = json.loads(out.stdout)
     assert data["problem"] == 2 and data["exact"]["problem"] == 2
     assert all(r["gap"] >= 0 for r in data["runs"] if r["found"])
+
+
+@pytest.mark.parametrize("method", ["label", "milp"])
+def test_heuristic_incumbents_leave_the_front_unchanged(dataset2, method):
+    """A*'s Problem 2 paths as upper bounds change nothing in the certified front."""
+    from uavplan.heuristics.warm import warm_paths
+
+    turning = Turning()
+    paths = warm_paths(dataset2, "astar", turning=turning)
+    assert paths
+    res = solve(dataset2, method, problem=2, turning=turning, incumbents=paths)
+    assert_same_front(_pairs(res.front), _known(dataset2))
+
+
+@pytest.mark.parametrize("method", ["label", "milp"])
+def test_an_incumbent_that_does_not_fly_is_a_bug(method):
+    """A given path infeasible under turning is refused with CheckerRejected."""
+    from uavplan.solvers import CheckerRejected
+
+    inst = make_instance(BACK, BACK_PARAMS)
+    turning = Turning(radius=50.0, heading=(-1.0, 0.0, 0.0))
+    with pytest.raises(CheckerRejected, match="infeasible under turning"):
+        solve(inst, method, problem=2, turning=turning, incumbents=[[0, 2]])

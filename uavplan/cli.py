@@ -451,7 +451,8 @@ def _solve(args: argparse.Namespace) -> int:
             g = result.stats["exact"]
             print(
                 f"found by the {result.method} heuristic, which proves nothing. Against the "
-                f"exact front (label-setting): {100 * g['gap']:.3f} % above the shortest with at "
+                f"exact front ({'label-setting' if args.problem == 1 else 'label enumeration'}): "
+                f"{100 * g['gap']:.3f} % above the shortest with at "
                 f"most {result.front[0].corrections} corrections ({g['exact_length']:.4f} m), "
                 f"{g['extra_corrections']} corrections above the fewest, Eq. 14 value "
                 f"{100 * g['weighted_gap']:.3f} % above the best"
