@@ -18,15 +18,21 @@ The enumeration (the layered label machinery of :mod:`uavplan.solvers.labeling`)
     * the head is not yet on the sequence (the sequences are elementary by construction);
     * the arrival meets the head's limits with the errors grown over the flown length (and, in
       the paper's model, the leg can be flown at all);
-    * it survives the bound: with :math:`q = \max(k + 1 + c(m), k_1)` -- :math:`c(m)` the
-      fewest correction points from m to B (breadth-first, errors ignored) and :math:`k_1` the
-      fewest corrections of any Problem 1 path -- and :math:`\ell(m)` the shortest chord
-      length from m to B (a backward Dijkstra over the candidate arcs), the label is dropped
-      when :math:`L + \ell(m) \ge U(q) + \text{tol}`, where :math:`U(q)` is the shortest known
-      path feasible under turning with at most q corrections. In the paper's model every leg
-      flown from a set heading adds at least :math:`(\pi - 2)R` to its chord (it needs
-      :math:`r_j \ge R`), and at least :math:`c(m) + 1` legs are left, so :math:`\ell(m)`
-      gains :math:`(c(m) + 1)(\pi - 2)R` there (:func:`~uavplan.model.turning.least_excess`).
+    * it survives the bounds. Let :math:`\ell(m)` be the shortest chord length from m to B (a
+      backward Dijkstra over the candidate arcs, errors ignored), :math:`c(m)` the fewest
+      correction points from m to B (breadth-first), and, sharper, :math:`G(m, r)` and
+      :math:`C(m, r)` the shortest length and the fewest corrections of a Problem 1
+      completion from m that stays within the limits from the label's residual error r
+      (:mod:`.cost_to_go`; infinite when there is none, and then the label is dropped). With
+      :math:`q = \max(k + 1 + C(m, r), k_1)` -- :math:`k_1` the fewest corrections of any
+      Problem 1 path -- the label is dropped when
+      :math:`L + \max(\ell(m), G(m, r)) \ge U(q) + \text{tol}`, where :math:`U(q)` is the
+      shortest known path feasible under turning with at most q corrections. (A cheaper test
+      with :math:`\ell` and :math:`c` runs first, before the leg is flown.) In the paper's
+      model every leg flown from a set heading adds at least :math:`(\pi - 2)R` to its
+      chord (it needs :math:`r_j \ge R`), and at least :math:`C(m, r) + 1` legs are left,
+      so the bound gains :math:`(C(m, r) + 1)(\pi - 2)R` there
+      (:func:`~uavplan.model.turning.least_excess`).
 
     There is no dominance between labels: the future of a label depends on its heading, and two
     labels at one point with different headings are not comparable. The bound does the work.
@@ -37,16 +43,20 @@ Exactness
     Take a front point: the shortest length :math:`L^*` under turning with at most
     :math:`k^*` corrections, attained by a path P. Every prefix of P is elementary and meets
     every limit (its arrival errors are P's), so the search generates it unless a bound drops
-    it. If the prefix ending at m with k corrections is dropped, then
-    :math:`k^* \ge k + c(m)` (every point after m before B is a correction) and
-    :math:`k^* \ge k_1` (P is feasible in Problem 1), so :math:`k^* \ge q`; the rest of P
-    flies at least its chords, at least :math:`\ell(m)`, so
-    :math:`L^* \ge L + \ell(m) \ge U(q)` (up to the tolerance that absorbs summation order),
-    and a known path with at most :math:`q \le k^*` corrections is as short as P. Otherwise P
-    itself arrives at B. Either way the Pareto filter of the arrivals and the known paths has
-    every front value. The bounds use only that legs are at least their chords (plus the
-    paper's least excess in its model), so the argument holds for any turning model with
-    that property.
+    it. If the prefix ending at m with k corrections and residual r is dropped: the rest of
+    P flies legs at least as long as their chords, with errors at least those of the chords,
+    so it is a Problem 1 completion from (m, r) and makes at least :math:`C(m, r)`
+    corrections over at least :math:`\max(\ell(m), G(m, r))` metres; P is feasible in
+    Problem 1, so :math:`k^* \ge k_1`. Hence :math:`k^* \ge q` and
+    :math:`L^* \ge L + \max(\ell(m), G(m, r)) \ge U(q)` (up to the tolerance that absorbs
+    summation order), and a known path with at most :math:`q \le k^*` corrections is as
+    short as P. (G leaves out the suffixes that cannot lead below :math:`U(k_1)`, the value
+    when it was built; if P's rest is one of them, :math:`L^* \ge U(k_1)` and the known path
+    behind that value, with at most :math:`k_1 \le k^*` corrections, is as short as P.)
+    Otherwise P itself arrives at B. Either way the Pareto filter of the arrivals and the
+    known paths has every front value. The bounds use only that legs are at least their
+    chords (plus the paper's least excess in its model), so the argument holds for any
+    turning model with that property.
 
 Upper bounds
     Before the exact search: the Problem 1 front's paths, flown under turning (each one whose
@@ -70,13 +80,14 @@ import numpy as np
 
 from ..model import CheckReport, Instance, Kind, check
 from ..model.turning import ARRAY_FUNCTIONS, Turning, least_excess
+from .cost_to_go import CostToGo
 from .labeling import BOUND_TOL, CHUNK_ARCS, _Known, _pareto, label_front
 from .result import CheckerRejected
 
 BEAM_WIDTH = 64
 """Labels kept per layer by the upper-bound beam search."""
 
-MAX_LABELS = 5_000_000
+MAX_LABELS = 2_000_000
 """Default cap on the labels the exact enumeration creates before it stops unfinished."""
 
 
@@ -95,6 +106,8 @@ class TurningStats:
     search_seconds: float = 0.0
     milp_solves: int = 0
     milp_seconds: float = 0.0
+    cost_to_go_suffixes: int = 0
+    cost_to_go_seconds: float = 0.0
 
     def sequences_upto(self, k: int) -> int:
         """Complete sequences with at most ``k`` corrections evaluated under turning."""
@@ -163,6 +176,9 @@ class _Flight:
         excess = least_excess(turning)
         if excess:  # every leg after point m is flown from a set heading: each adds the excess
             self.lb = self.lb + (self.needed + 1.0) * excess
+        self.excess = excess
+        self.cost_to_go: CostToGo | None = None
+        self.corrections_to_go: CostToGo | None = None
         self.has_end = np.zeros(n, dtype=bool)
         self.has_end[arcs.tails[arcs.heads == instance.end]] = True
         self.start_heading = np.zeros(3) if turning.heading is None else np.array(turning.heading)
@@ -366,7 +382,19 @@ def _extend(
     v = layer.v[src] + delta * d
     h = layer.h[src] + delta * d
     ok = flyable & (v <= flight.vlim[head]) & (h <= flight.hlim[head])
-    bound = ok & (L + flight.lb[head] < known(q) + BOUND_TOL)
+    ahead = flight.lb[head]
+    if flight.cost_to_go is not None and flight.corrections_to_go is not None:
+        residual = np.where(flight.vertical[head], h, v)
+        need = np.maximum(flight.corrections_to_go(head, residual), flight.needed[head])
+        togo = flight.cost_to_go(head, residual)
+        if flight.excess:
+            togo = togo + (np.where(ok, need, 0.0) + 1.0) * flight.excess
+        ahead = np.maximum(ahead, togo)
+        ok &= np.isfinite(need)  # no feasible completion at all
+        q = np.maximum(q, k + 1 + need)
+        if max_corrections is not None:
+            ok &= q <= max_corrections
+    bound = ok & (L + ahead < known(q) + BOUND_TOL)
     stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(bound))
     stats.limit_pruned += int(ok.size - np.count_nonzero(ok))
     idx = np.flatnonzero(bound)
@@ -386,6 +414,7 @@ def turning_front(
     max_labels: int = MAX_LABELS,
     upper_bounds: Sequence[Sequence[int]] = (),
     beam_width: int | None = BEAM_WIDTH,
+    cost_to_go: bool = True,
 ) -> TurningFront:
     """Compute the exact Problem 2 Pareto front (corrections, flown length) by enumeration.
 
@@ -405,6 +434,9 @@ def turning_front(
         Paths (rows, A to B) feasible under ``turning``, e.g. from a heuristic.
     beam_width
         Labels per layer of the upper-bound beam search; ``None`` skips it.
+    cost_to_go
+        Bound labels by the exact Problem 1 cost to go of :mod:`.cost_to_go` as well as by the
+        chord bound (off: the chord bound alone, for testing and measuring).
 
     Returns
     -------
@@ -449,6 +481,13 @@ def turning_front(
         )
         stats.beam_seconds = time.perf_counter() - t0
     stats.upper_bound_paths = len(known.points)
+    t0 = time.perf_counter()
+    if cost_to_go:
+        # No path with fewer than k_1 corrections exists, so U(k_1) bounds every U(q) used.
+        flight.cost_to_go = CostToGo(instance, float(known(relaxed.fewest)))
+        flight.corrections_to_go = CostToGo(instance, corrections=True)
+        stats.cost_to_go_suffixes = flight.cost_to_go.size + flight.corrections_to_go.size
+    stats.cost_to_go_seconds = time.perf_counter() - t0
     t0 = time.perf_counter()
     arrivals, stopped = _search(
         flight,

@@ -310,3 +310,68 @@ def test_an_incumbent_that_does_not_fly_is_a_bug(method):
     turning = Turning(radius=50.0, heading=(-1.0, 0.0, 0.0))
     with pytest.raises(CheckerRejected, match="infeasible under turning"):
         solve(inst, method, problem=2, turning=turning, incumbents=[[0, 2]])
+
+
+def brute_cost_to_go(inst, m, residual):
+    """Shortest length and fewest corrections of any elementary Problem 1 completion from m,
+    just corrected, carrying ``residual`` (inf when none is feasible)."""
+    p = inst.params
+    vertical = inst.kinds == V
+    lim = {True: (p.alpha1, p.alpha2), False: (p.beta1, p.beta2)}
+    v0, h0 = (0.0, residual) if vertical[m] else (residual, 0.0)
+    best_len = best_k = math.inf
+    stack = [([m], 0.0, v0, h0)]
+    coords = inst.coords
+    while stack:
+        rows, L, v, h = stack.pop()
+        for j in range(inst.n):
+            if j in rows or j == inst.start:
+                continue
+            d = float(np.linalg.norm(coords[j] - coords[rows[-1]]))
+            e = p.delta * d
+            if j == inst.end:
+                if v + e < p.theta and h + e < p.theta:
+                    best_len = min(best_len, L + d)
+                    best_k = min(best_k, len(rows) - 1)
+                continue
+            lv, lh = lim[bool(vertical[j])]
+            if v + e <= lv and h + e <= lh:
+                nv, nh = (0.0, h + e) if vertical[j] else (v + e, 0.0)
+                stack.append((rows + [j], L + d, nv, nh))
+    return best_len, best_k
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_cost_to_go_bounds_every_completion(seed):
+    """G(m, r) and C(m, r) never exceed the best elementary completion, and are exact where
+    that completion exists, on every point and a spread of residuals."""
+    from uavplan.solvers.cost_to_go import CostToGo
+
+    inst = random_instance(seed, n=8, size=40_000.0, width=0.3)
+    length, count = CostToGo(inst), CostToGo(inst, corrections=True)
+    checked = exact = 0
+    for m in range(inst.n):
+        if m in (inst.start, inst.end):
+            continue
+        for r in (0.0, 3.0, 8.0, 14.0, 19.9):
+            want_len, want_k = brute_cost_to_go(inst, m, r)
+            got_len = float(length(np.array([m]), np.array([r]))[0])
+            got_k = float(count(np.array([m]), np.array([r]))[0])
+            assert got_len <= want_len * (1 + 1e-12) and got_k <= want_k
+            if math.isinf(got_len):
+                assert math.isinf(want_len) and math.isinf(want_k)
+            checked += 1
+            exact += got_len == pytest.approx(want_len, rel=1e-12) and got_k == want_k
+    assert checked and exact >= 0.9 * checked  # the relaxation allows repeats, rarely useful
+
+
+@pytest.mark.parametrize(("seed", "turning"), CASES[::3])
+def test_cost_to_go_changes_the_work_not_the_front(seed, turning):
+    """With the cost-to-go bounds off, the front is the same and more labels are needed."""
+    inst = _small(seed)
+    on, off = turning_front(inst, turning), turning_front(inst, turning, cost_to_go=False)
+    assert_same_front(
+        [(p.corrections, p.length) for p in on.points],
+        [(p.corrections, p.length) for p in off.points],
+    )
+    assert on.stats.labels <= off.stats.labels
