@@ -5,7 +5,8 @@ instance (candidate arcs, bounds, the Problem 1 relaxation and the checker on ev
 included). The label route is repeated ``--repeat`` times and the median kept; the MILP route
 (HiGHS, arc-flow) runs once. The ratio is against the label route of the same instance and
 turning model; ``problem 1`` is the label-setting front of Problem 1, for scale. Every MILP
-front must equal the label front.
+front must equal the label front. ``worst_gap_%`` is, for a front stopped by a limit, the
+largest gap of a point to its proved bound (the Problem 1 optimum at its budget).
 
     .venv/bin/python benchmarks/turning.py [--instances dataset2 dataset1]
         [--models geometric paper] [--routes label milp] [--paper-routes label]
@@ -53,6 +54,10 @@ def front_job(name: str, model: str, route: str, repeat: int, limit: float) -> d
         "runtime_s": statistics.median(times),
         "status": result.status.value,
         "front": [(p.corrections, p.length) for p in result.front],
+        "worst_gap": max(
+            ((p.length - p.bound) / p.length for p in result.front if p.status.value != "optimal"),
+            default=0.0,
+        ),
         "sequences": stats.get("sequences_examined", ""),
         "labels": stats.get("labels", ""),
         "solves": stats.get("milp_solves", ""),
@@ -103,6 +108,7 @@ def main() -> None:
                 "total_s": p1,
                 "vs_label": float("nan"),
                 "peak_mib": out["peak_mib"],
+                "worst_gap_%": 0.0,
                 "agrees": True,
             }
         )
@@ -136,6 +142,7 @@ def main() -> None:
                         "total_s": out["runtime_s"],
                         "vs_label": out["runtime_s"] / base if base else float("nan"),
                         "peak_mib": out["peak_mib"],
+                        "worst_gap_%": 100 * out["worst_gap"],
                         "agrees": agrees,
                     }
                 )
