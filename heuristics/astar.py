@@ -146,11 +146,14 @@ def astar(
             if m == row or m == start:
                 continue
             cap = reach_v if is_vertical[m] else reach_h if is_horizontal[m] else reach_b
-            if walk.leg(row, m) > cap:
+            d, arrival = walk.leg(row, m), None
+            if d > cap:
                 continue  # the chord alone breaks the limit, whatever the turn
-            d, arrival, flyable = walk.fly(row, m, heading)
-            if flyable and d <= cap:
-                found.append((m, d, arrival))
+            if turning is not None:
+                d, arrival, flyable = walk.fly(row, m, heading)
+                if not flyable or d > cap:
+                    continue
+            found.append((m, d, arrival))
         return found
 
     # node: row -> [cost so far, length, corrections, v, h, parent, heading]
