@@ -220,11 +220,14 @@ def _certify(
     }
     runtime = time.perf_counter() - began
     if Status.TIME_LIMIT in (label.status, milp.status):
+        # Only one method, if any, finished: its points are reported under its own name, so
+        # that none is said to be proved by both.
+        finished = next((r for r in (label, milp) if r.status is not Status.TIME_LIMIT), None)
         return Result(
             instance.name,
-            "certify",
+            "certify" if finished is None else finished.method,
             objective,
-            label.front or milp.front,
+            (label.front or milp.front) if finished is None else finished.front,
             Status.TIME_LIMIT,
             runtime,
             reason="time limit reached before both methods finished",

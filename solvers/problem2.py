@@ -136,8 +136,8 @@ def solve_turning(
     unfinished = [name for name, r in runs.items() if not r.complete]
     if unfinished:
         done = [name for name in runs if name not in unfinished]
-        if done:  # certify with one route finished: report its proved front
-            raw, points = runs[done[0]], fronts[done[0]]
+        if done:  # certify with one route finished: its proved front, under its own name
+            raw, points, method = runs[done[0]], fronts[done[0]], done[0]
         reason = "; ".join(f"{name}: {runs[name].reason}" for name in unfinished)
         timed = any("time limit" in (runs[name].reason or "") for name in unfinished)
         status = Status.TIME_LIMIT if timed else Status.FEASIBLE

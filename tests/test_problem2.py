@@ -375,3 +375,11 @@ def test_cost_to_go_changes_the_work_not_the_front(seed, turning):
         [(p.corrections, p.length) for p in off.points],
     )
     assert on.stats.labels <= off.stats.labels
+
+
+@pytest.mark.parametrize("problem", [1, 2])
+def test_certify_cut_short_claims_one_proof_only(dataset1, problem):
+    """When the MILP runs out of time in certify, the front is label's, proved by label alone."""
+    res = solve(dataset1, "certify", time_limit=2.0, problem=problem)
+    assert res.status is Status.TIME_LIMIT and res.method == "label"
+    assert res.front and all(res.proved_by(p) == ["label"] for p in res.front)
