@@ -9,7 +9,7 @@ from .io import InstanceError, bundled_names, load, load_bundled, write_instance
 from .kinds import Kind
 from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
 from .turning import MODELS as TURN_MODELS
-from .turning import FlownLeg, Turning, paper_leg, turn_leg
+from .turning import FlownLeg, Turning, default_turning, paper_leg, turn_leg
 
 __all__ = [
     "DATASET_PARAMETERS",
@@ -26,6 +26,7 @@ __all__ = [
     "Turning",
     "bundled_names",
     "check",
+    "default_turning",
     "generate",
     "leg_lengths",
     "load",

@@ -34,7 +34,7 @@ import pandas as pd
 
 from .instance import Instance
 from .kinds import Kind
-from .turning import LEG_FUNCTIONS, Turning
+from .turning import LEG_FUNCTIONS, Turning, default_turning
 
 
 @dataclass(frozen=True)
@@ -178,7 +178,7 @@ def check(
     if problem not in (1, 2):
         raise ValueError(f"unknown problem {problem!r} (expected 1 or 2)")
     if problem == 2 and turning is None:
-        turning = Turning(radius=instance.params.turning_radius)
+        turning = default_turning(instance)
     if problem == 1:
         turning = None
     ids = [int(p) for p in path]

@@ -80,9 +80,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .instance import Instance
 
 MODELS = ("geometric", "paper")
 """The turning models: the default geometric one and the paper's Eqs. 23--26."""
@@ -146,6 +149,11 @@ class Turning:
         """One line for reports."""
         heading = "free" if self.heading is None else ",".join(f"{c:g}" for c in self.heading)
         return f"{self.model} turning model, R = {self.radius:g} m, heading at A {heading}"
+
+
+def default_turning(instance: Instance) -> Turning:
+    """The geometric model with the instance's turning radius and a free heading at A."""
+    return Turning(radius=instance.params.turning_radius)
 
 
 @dataclass(frozen=True)

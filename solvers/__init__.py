@@ -5,7 +5,7 @@ from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
 from .front import METHODS, OBJECTIVES, CertificationError, solve
 from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
 from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
-from .problem2 import default_turning, solve_turning
+from .problem2 import solve_turning
 from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
 from .turning import TurningFront, turning_front
 from .turning_milp import milp_turning_front
@@ -31,7 +31,6 @@ __all__ = [
     "Result",
     "Status",
     "certified_point",
-    "default_turning",
     "enumerate_paths",
     "label_front",
     "milp_turning_front",

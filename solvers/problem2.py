@@ -21,15 +21,19 @@ from dataclasses import asdict
 from typing import Any
 
 from ..model import Instance, Turning, reachability_issue
+from ..model.turning import default_turning
 from .milp import eq14_weights
-from .result import CertificationError, FrontPoint, Result, Status, certified_point, same_length
+from .result import (
+    CertificationError,
+    CheckerRejected,
+    FrontPoint,
+    Result,
+    Status,
+    certified_point,
+    same_length,
+)
 from .turning import MAX_LABELS, TurningFront, turning_front
 from .turning_milp import MAX_SEQUENCES, milp_turning_front
-
-
-def default_turning(instance: Instance) -> Turning:
-    """The geometric model with the instance's turning radius and a free heading at A."""
-    return Turning(radius=instance.params.turning_radius)
 
 
 def solve_turning(
@@ -55,7 +59,8 @@ def solve_turning(
     instance
         The instance.
     turning
-        Turning radius, heading at A and model (default: :func:`default_turning`).
+        Turning radius, heading at A and model (default:
+        :func:`~uavplan.model.turning.default_turning`).
     method
         ``"label"``, ``"milp"`` or ``"certify"`` (both, which must agree).
     objective
@@ -91,7 +96,7 @@ def solve_turning(
     for path in incumbents:
         missing = [p for p in path if not instance.has_id(p)]
         if missing:
-            raise ValueError(f"a given incumbent {list(path)} names no such points {missing}")
+            raise CheckerRejected(f"a given incumbent {list(path)} names no such points {missing}")
     rows = [[instance.row_of(p) for p in path] for path in incumbents]
     runs: dict[str, TurningFront] = {}
     if method in ("label", "certify"):

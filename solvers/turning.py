@@ -190,6 +190,32 @@ class _Flight:
         out = self.fly(coords[tails], heading, coords[heads], self.turning.radius)
         return out.length, out.heading, out.flyable
 
+    def rows(self, rows: Sequence[int]) -> tuple[bool, float]:
+        """Fly a row sequence, A to B: ``(feasible, flown length)``.
+
+        A fast test for seeding upper bounds; every path reported still goes through the
+        checker.
+        """
+        prm = self.instance.params
+        heading = self.start_heading[None, :]
+        v = h = total = 0.0
+        for a, b in zip(rows, rows[1:]):
+            d, heading, flyable = self.legs(np.array([a]), heading, np.array([b]))
+            if not flyable[0]:
+                return False, math.inf
+            step = float(d[0])
+            total += step
+            v, h = v + prm.delta * step, h + prm.delta * step
+            if b == self.instance.end:
+                return (v < prm.theta and h < prm.theta), total
+            if not (v <= self.vlim[b] and h <= self.hlim[b]):
+                return False, total
+            if self.vertical[b]:
+                v = 0.0
+            else:
+                h = 0.0
+        return False, total
+
 
 @dataclass
 class _Layer:
@@ -232,33 +258,6 @@ def checked_incumbents(
             )
         reports.append(report)
     return reports
-
-
-def fly_rows(instance: Instance, turning: Turning, rows: Sequence[int]) -> tuple[bool, float]:
-    """Fly a row sequence under turning with the array model: ``(feasible, flown length)``.
-
-    A fast test for seeding upper bounds; every path reported still goes through the checker.
-    """
-    flight = _Flight(instance, turning)
-    prm = instance.params
-    heading = flight.start_heading[None, :]
-    v = h = total = 0.0
-    for a, b in zip(rows, rows[1:]):
-        d, heading, flyable = flight.legs(np.array([a]), heading, np.array([b]))
-        if not flyable[0]:
-            return False, math.inf
-        step = float(d[0])
-        total += step
-        v, h = v + prm.delta * step, h + prm.delta * step
-        if b == instance.end:
-            return (v < prm.theta and h < prm.theta), total
-        if not (v <= flight.vlim[b] and h <= flight.hlim[b]):
-            return False, total
-        if flight.vertical[b]:
-            v = 0.0
-        else:
-            h = 0.0
-    return False, total
 
 
 def _search(
@@ -462,11 +461,11 @@ def turning_front(
     known = _Known()
     for rows, report in zip(upper_bounds, checked_incumbents(instance, turning, upper_bounds)):
         known.add(report.corrections, report.length, list(rows))
+    flight = _Flight(instance, turning)
     for _, _, rows in relaxation.points:
-        ok, length = fly_rows(instance, turning, rows)
+        ok, length = flight.rows(rows)
         if ok:
             known.add(len(rows) - 2, length, rows)
-    flight = _Flight(instance, turning)
     if beam_width is not None:
         t0 = time.perf_counter()
         _search(

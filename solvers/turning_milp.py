@@ -51,7 +51,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from ..model import Instance, check
+from ..model import CheckReport, Instance, check
 from ..model.formulation import build_milp, loosen, removable_by
 from ..model.turning import Turning
 from .backends import SolveRequest, make_backend
@@ -64,7 +64,6 @@ from .turning import (
     TurningStats,
     _no_straight_path,
     _Relaxed,
-    checked_incumbents,
 )
 
 MAX_SEQUENCES = 2000
@@ -98,7 +97,7 @@ class _Enumeration:
         self.solves = 0
         self.solve_seconds = 0.0
 
-    def examine(self, rows: list[int], source: str) -> None:
+    def examine(self, rows: list[int], source: str) -> CheckReport:
         """Fly ``rows`` under turning with the checker, keep it if feasible, and cut it."""
         ids = self.instance.ids_of(rows)
         straight = check(self.instance, ids)
@@ -112,6 +111,7 @@ class _Enumeration:
         if report.feasible:
             self.known.add(report.corrections, report.length, rows)
         self.backend.add_no_good(self.data.arc_columns(self.instance, rows))
+        return report
 
     def run(self, cap: float, limit: Callable[[], float]) -> str | None:
         """Examine every uncut sequence with at most ``cap`` corrections and chord length at
@@ -198,9 +198,13 @@ def milp_turning_front(
     cap = math.inf if max_corrections is None else float(max_corrections)
     t0 = time.perf_counter()
     run = _Enumeration(instance, turning, backend, formulation, deadline, max_sequences, say)
-    checked_incumbents(instance, turning, incumbents)
     for path in incumbents:
-        run.examine(list(path), "a given incumbent")
+        report = run.examine(list(path), "a given incumbent")
+        if not report.feasible:
+            raise CheckerRejected(
+                f"a given incumbent {list(report.path)} is infeasible under turning: "
+                f"{report.violations[0]}"
+            )
     for p in relax_result.front:
         if p.corrections <= cap:
             run.examine([instance.row_of(i) for i in p.path], "the Problem 1 MILP")

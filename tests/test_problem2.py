@@ -81,9 +81,8 @@ def test_label_enumeration_equals_brute_force(seed, turning):
 
 
 MILP_CASES = [
-    pytest.param(*c, marks=pytest.mark.slow) if c[1].heading is not None else c
+    pytest.param(*c, marks=pytest.mark.slow) if c[1].heading or c[1].model == "paper" else c
     for c in CASES
-    if c[1].model == "geometric"
 ]
 
 
