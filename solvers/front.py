@@ -26,14 +26,17 @@ from ..model import Instance, Turning, reachability_issue
 from .labeling import BEAM_WIDTH, label_front
 from .milp import eq14_weights, milp_front
 from .problem2 import solve_turning
-from .result import CheckerRejected, Result, Status, certified_point, same_length
+from .result import (
+    CertificationError,
+    CheckerRejected,
+    Result,
+    Status,
+    certified_point,
+    same_length,
+)
 
 OBJECTIVES = ("pareto", "min-corrections", "min-length", "weighted")
 METHODS = ("label", "milp", "certify")
-
-
-class CertificationError(RuntimeError):
-    """The two exact methods disagree: one of them has a bug."""
 
 
 def solve(

@@ -3,7 +3,7 @@
 ``label`` runs the enumeration of :mod:`uavplan.solvers.turning`, ``milp`` the no-good
 enumeration of :mod:`uavplan.solvers.turning_milp`, and ``certify`` both: every front point
 must agree (corrections equal, flown lengths within the package's tolerance), else
-:class:`~uavplan.solvers.front.CertificationError`. The objectives are those of Problem 1,
+:class:`~uavplan.solvers.result.CertificationError`. The objectives are those of Problem 1,
 read off the complete front: ``pareto`` (all of it), ``min-corrections`` (its first point),
 ``min-length`` (its last) and ``weighted`` (the Eq. 14 minimiser over it).
 

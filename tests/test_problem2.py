@@ -382,3 +382,21 @@ def test_certify_cut_short_claims_one_proof_only(dataset1, problem):
     res = solve(dataset1, "certify", time_limit=2.0, problem=problem)
     assert res.status is Status.TIME_LIMIT and res.method == "label"
     assert res.front and all(res.proved_by(p) == ["label"] for p in res.front)
+
+
+def test_routes_that_disagree_exit_3(monkeypatch, capsys):
+    """A Problem 2 certification failure is the package's CertificationError, so the CLI
+    reports it as a bug (exit 3) rather than a traceback."""
+    from uavplan import cli
+    from uavplan.solvers import problem2
+
+    real = problem2.milp_turning_front
+
+    def shifted(*args, **kwargs):
+        raw = real(*args, **kwargs)
+        raw.points = raw.points[1:]  # drop the first point: the fronts now differ
+        return raw
+
+    monkeypatch.setattr(problem2, "milp_turning_front", shifted)
+    assert cli.main(["solve", "dataset2", "--problem", "2", "--method", "certify"]) == 3
+    assert "differs from the MILP enumeration front" in capsys.readouterr().err
