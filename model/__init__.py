@@ -1,5 +1,5 @@
-"""What the problem is: instances, parameters, candidate arcs, turning, the checker, the MILP
-data."""
+"""What the problem is: instances, parameters, candidate arcs, turning, unreliable corrections,
+the checker, the MILP data."""
 
 from .arcs import CandidateArcs, leg_lengths, reachability_issue
 from .checker import CheckReport, Leg, check
@@ -8,6 +8,15 @@ from .instance import Instance
 from .io import InstanceError, bundled_names, load, load_bundled, write_instance
 from .kinds import Kind
 from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
+from .reliability import (
+    Reliability,
+    Simulation,
+    default_reliability,
+    enumerate_outcomes,
+    propagate,
+    simulate,
+    success_probability,
+)
 from .turning import MODELS as TURN_MODELS
 from .turning import FlownLeg, Turning, default_turning, paper_leg, turn_leg
 
@@ -23,16 +32,23 @@ __all__ = [
     "Leg",
     "ParameterError",
     "Parameters",
+    "Reliability",
+    "Simulation",
     "Turning",
     "bundled_names",
     "check",
+    "default_reliability",
     "default_turning",
+    "enumerate_outcomes",
     "generate",
     "leg_lengths",
     "load",
     "load_bundled",
     "paper_leg",
+    "propagate",
     "reachability_issue",
+    "simulate",
+    "success_probability",
     "turn_leg",
     "write_instance",
 ]

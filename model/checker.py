@@ -20,6 +20,13 @@ the exit heading of each leg starts the next. The one-leg functions used here
 (:func:`~uavplan.model.turning.turn_leg`, :func:`~uavplan.model.turning.paper_leg`) are the
 ``math``-module implementations; the solvers use separate array implementations.
 
+For Problem 3 (``problem=3``) the legs are straight, as in Problem 1, and the checker adds the
+exact probability of reaching B under a :class:`~uavplan.model.reliability.Reliability`
+(:func:`~uavplan.model.reliability.propagate`): the table gains, per arrival, the probability of
+arriving still flying and the part of it lost there. The verdict is that of the flight in which
+every correction succeeds: by monotonicity it is the most favourable outcome, so the path is
+feasible iff its success probability is positive.
+
 After a violation the table goes on as if the correction had been made, so that one check lists
 every violation; the path is feasible only if there is none.
 """
@@ -27,13 +34,15 @@ every violation; the path is feasible only if there is none.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
+from fractions import Fraction
 from typing import Any
 
 import pandas as pd
 
 from .instance import Instance
 from .kinds import Kind
+from .reliability import Reliability, default_reliability, propagate
 from .turning import LEG_FUNCTIONS, Turning, default_turning
 
 
@@ -43,7 +52,10 @@ class Leg:
 
     ``length`` is the flown length; in Problem 1 it is the chord, in Problem 2 the ``arc``
     (on the turning circle) plus the ``straight`` part, ``turn_angle`` in radians and
-    ``manoeuvre`` as in :class:`~uavplan.model.turning.FlownLeg`.
+    ``manoeuvre`` as in :class:`~uavplan.model.turning.FlownLeg`. In Problem 3 ``unreliable``
+    flags an unreliable correction at ``target``, ``arriving`` is
+    the probability of reaching ``target`` still flying and ``lost`` the part of it that breaks
+    the limits there.
     """
 
     source: int
@@ -62,9 +74,13 @@ class Leg:
     straight: float = math.nan
     turn_angle: float = 0.0
     manoeuvre: str = "straight"
+    unreliable: bool = False
+    arriving: float = math.nan
+    lost: float = math.nan
 
 
 _TURN_COLUMNS = ("chord", "arc", "straight", "turn_angle", "manoeuvre")
+_PROBABILITY_COLUMNS = ("unreliable", "arriving", "lost")
 
 
 @dataclass(frozen=True)
@@ -86,9 +102,12 @@ class CheckReport:
     violations
         Every broken rule, in path order, one sentence each.
     problem
-        1 (straight legs) or 2 (turning, under ``turning``).
+        1 (straight legs), 2 (turning, under ``turning``) or 3 (unreliable corrections, under
+        ``reliability``).
     turning
         The turning settings of a Problem 2 check, else ``None``.
+    reliability, exact_probability
+        Problem 3 only: the correction model, and the exact probability of reaching B.
     """
 
     path: tuple[int, ...]
@@ -99,6 +118,13 @@ class CheckReport:
     violations: tuple[str, ...]
     problem: int = 1
     turning: Turning | None = None
+    reliability: Reliability | None = None
+    exact_probability: Fraction | None = None
+
+    @property
+    def probability(self) -> float | None:
+        """Problem 3: the probability of reaching B (``None`` for Problems 1 and 2)."""
+        return None if self.exact_probability is None else float(self.exact_probability)
 
     @property
     def chord_length(self) -> float:
@@ -115,7 +141,10 @@ class CheckReport:
         return pd.DataFrame([asdict(leg) for leg in self.legs], columns=self._columns())
 
     def _columns(self) -> list[str]:
-        return [c for c in Leg.__annotations__ if self.problem != 1 or c not in _TURN_COLUMNS]
+        hidden = () if self.problem == 2 else _TURN_COLUMNS
+        if self.problem != 3:
+            hidden += _PROBABILITY_COLUMNS
+        return [c for c in Leg.__annotations__ if c not in hidden]
 
     def as_dict(self) -> dict[str, Any]:
         """A JSON-ready mapping."""
@@ -133,6 +162,10 @@ class CheckReport:
         if self.turning is not None:
             out["turning"] = self.turning.as_dict()
             out["chord_length"] = self.chord_length
+        if self.reliability is not None:
+            out["reliability"] = self.reliability.as_dict()
+            out["probability"] = self.probability
+            out["probability_fraction"] = str(self.exact_probability)
         return out
 
     def summary(self) -> str:
@@ -144,6 +177,10 @@ class CheckReport:
         if self.turning is not None:
             lines.append(f"Problem 2: {self.turning.describe()}")
             verdict = f"chord length {self.chord_length:.4f} m, {verdict}"
+        if self.reliability is not None:
+            lines.append(f"Problem 3: {self.reliability.describe()}")
+            verdict = f"{verdict}, probability of reaching B {self.probability:.6g}"
+            verdict += f" (= {self.exact_probability})"
         lines.append(f"length {self.length:.4f} m, {self.corrections} corrections, {verdict}")
         if len(self.violations) > 1:
             lines.extend(f"  - {v}" for v in self.violations)
@@ -155,6 +192,7 @@ def check(
     path: list[int] | tuple[int, ...],
     problem: int = 1,
     turning: Turning | None = None,
+    reliability: Reliability | None = None,
 ) -> CheckReport:
     """Check a path given as point numbers from A to B.
 
@@ -165,22 +203,30 @@ def check(
     path
         Point numbers in flight order.
     problem
-        1 (straight legs) or 2 (legs flown under ``turning``).
+        1 (straight legs), 2 (legs flown under ``turning``) or 3 (straight legs, with the
+        probability of reaching B under ``reliability``).
     turning
         Problem 2's turning settings; ``None`` means the geometric model with the instance's
         turning radius and a free heading at A.
+    reliability
+        Problem 3's correction model; ``None`` means the instance's success probability and
+        failure cap.
 
     Returns
     -------
     CheckReport
         The per-leg table, the totals and every violation.
     """
-    if problem not in (1, 2):
-        raise ValueError(f"unknown problem {problem!r} (expected 1 or 2)")
+    if problem not in (1, 2, 3):
+        raise ValueError(f"unknown problem {problem!r} (expected 1, 2 or 3)")
     if problem == 2 and turning is None:
         turning = default_turning(instance)
-    if problem == 1:
+    if problem != 2:
         turning = None
+    if problem == 3 and reliability is None:
+        reliability = default_reliability(instance)
+    if problem != 3:
+        reliability = None
     ids = [int(p) for p in path]
     violations: list[str] = []
     unknown = [p for p in ids if not instance.has_id(p)]
@@ -189,7 +235,18 @@ def check(
     for p in unknown:
         violations.append(f"point {p} does not exist")
     if unknown or len(ids) < 2:
-        return CheckReport(tuple(ids), False, 0.0, 0, (), tuple(violations), problem, turning)
+        return CheckReport(
+            tuple(ids),
+            False,
+            0.0,
+            0,
+            (),
+            tuple(violations),
+            problem,
+            turning,
+            reliability,
+            None if reliability is None else Fraction(0),
+        )
 
     rows = [instance.row_of(p) for p in ids]
     kinds = [instance.kind(r) for r in rows]
@@ -270,6 +327,7 @@ def check(
                 straight,
                 angle,
                 manoeuvre,
+                bool(instance.unreliable[b]),
             )
         )
         if kind is Kind.VERTICAL:
@@ -277,6 +335,14 @@ def check(
         elif kind is Kind.HORIZONTAL:
             h = 0.0
     corrections = sum(k in (Kind.VERTICAL, Kind.HORIZONTAL) for k in kinds)
+    probability = None
+    if reliability is not None:
+        arrivals = propagate(instance, ids, reliability)
+        legs = [
+            replace(leg, arriving=float(a.arriving), lost=float(a.lost))
+            for leg, a in zip(legs, arrivals)
+        ]
+        probability = arrivals[-1].alive if not violations else Fraction(0)
     return CheckReport(
         tuple(ids),
         not violations,
@@ -286,4 +352,6 @@ def check(
         tuple(violations),
         problem,
         turning,
+        reliability,
+        probability,
     )

@@ -22,10 +22,13 @@ def make_instance(
     return Instance(np.arange(len(points)), coords, kinds, flags, params, name)
 
 
-def random_instance(seed: int, n: int = 40, size: float = 40_000.0, width: float = 1.0) -> Instance:
+def random_instance(
+    seed: int, n: int = 40, size: float = 40_000.0, width: float = 1.0, unreliable: float = 0.0
+) -> Instance:
     """A contest-like instance: A and B on opposite sides of a ``size`` square, data set 1
     parameters, ``n`` correction points of random kinds in a band of ``width`` times the
-    square's height around the line AB."""
+    square's height around the line AB; each correction point is unreliable with probability
+    ``unreliable`` (drawn from a separate stream, so the points do not depend on it)."""
     rng = np.random.default_rng(seed)
     xy = np.column_stack(
         [rng.uniform(0, size, n), size / 2 + width * rng.uniform(-size / 2, size / 2, n)]
@@ -35,9 +38,9 @@ def random_instance(seed: int, n: int = 40, size: float = 40_000.0, width: float
     coords = np.vstack([[0.0, size / 2, 5000.0], inner, [size, size / 2, 5000.0]])
     kinds = np.concatenate([[int(S)], rng.integers(0, 2, size=n), [int(E)]]).astype(np.int8)
     params = Parameters(alpha1=25, alpha2=15, beta1=20, beta2=25, theta=30, delta=0.001)
-    return Instance(
-        np.arange(n + 2), coords, kinds, np.zeros(n + 2, dtype=bool), params, f"random-{seed}"
-    )
+    flags = np.zeros(n + 2, dtype=bool)
+    flags[1:-1] = np.random.default_rng([seed, 3]).random(n) < unreliable
+    return Instance(np.arange(n + 2), coords, kinds, flags, params, f"random-{seed}")
 
 
 @pytest.fixture(scope="session")
