@@ -98,6 +98,7 @@ for methods (Problem 2) that must evaluate all candidates under another length m
 
 from __future__ import annotations
 
+import bisect
 import math
 import time
 from collections.abc import Iterator, Sequence
@@ -106,7 +107,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..model import Instance, Kind, check
+from ..model import CheckReport, Instance, Kind, Reliability, check
 from .result import CheckerRejected
 
 BOUND_TOL = 1e-6
@@ -200,9 +201,13 @@ class _Known:
 
 
 class _Arcs:
-    """Per-arc and per-point arrays the layers read, derived once per search."""
+    """Per-arc and per-point arrays the layers read, derived once per search.
 
-    def __init__(self, instance: Instance, critical: list[int]) -> None:
+    With a failure ``cap`` (Problem 3's all-fail flight), the correction at an unreliable
+    point leaves ``min(error, cap)`` instead of 0: the label's second residual.
+    """
+
+    def __init__(self, instance: Instance, critical: list[int], cap: float | None = None) -> None:
         arcs, prm, kinds, n = instance.arcs, instance.params, instance.kinds, instance.n
         self.vertical = kinds == Kind.VERTICAL
         horizontal = kinds == Kind.HORIZONTAL
@@ -225,6 +230,12 @@ class _Arcs:
             self.node_bit[row] = np.uint64(1 << b)
         self.head_bit = self.node_bit[heads]
         self.use_masks = bool(critical)
+        self.cap = cap
+        self.head_capped = (
+            np.zeros(heads.size, dtype=bool) if cap is None else instance.unreliable[heads]
+        )
+        self.two_residuals = bool(self.head_capped.any())
+        self.use_corners = not (self.use_masks or self.two_residuals)
 
 
 class _Corners:
@@ -232,7 +243,8 @@ class _Corners:
 
     Any label they dominate is dominated by a kept label (the corner itself, or the label that
     dominated it since, by transitivity), so testing a candidate against the two corners is a
-    safe first pass before the exact merge. Only valid without critical masks.
+    safe first pass before the exact merge. Only valid without critical masks and with one
+    residual.
     """
 
     def __init__(self, n: int) -> None:
@@ -270,10 +282,71 @@ def _ranks(values: np.ndarray) -> np.ndarray:
 
 
 def _survivors(
-    node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, n_old: int, masks: bool
+    node: np.ndarray,
+    mask: np.ndarray,
+    L: np.ndarray,
+    r: np.ndarray,
+    n_old: int,
+    masks: bool,
+    s: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Which entries no other entry dominates; the first ``n_old`` win exact ties."""
-    is_new = np.arange(node.size) >= n_old
+    """Which entries no other entry dominates; the first ``n_old`` win exact ties.
+
+    With a second residual ``s``, groups where it is not all zero are filtered on
+    ``(L, r, s)`` by :func:`_survivors_3d`; the others as before.
+    """
+    if s is not None and s.any():
+        pairs = np.column_stack([node.astype(np.uint64), mask if masks else 0 * mask])
+        _, group = np.unique(pairs, axis=0, return_inverse=True)
+        group = group.ravel()
+        wide = np.isin(group, group[s != 0])
+        keep = np.empty(node.size, dtype=bool)
+        narrow = np.flatnonzero(~wide)
+        old = np.arange(node.size) < n_old
+        keep[narrow] = _survivors_2d(node[narrow], mask[narrow], L[narrow], r[narrow],
+                                     old[narrow], masks)
+        idx = np.flatnonzero(wide)
+        keep[idx] = _survivors_3d(node[idx], mask[idx], L[idx], r[idx], s[idx], old[idx])
+        return keep
+    return _survivors_2d(node, mask, L, r, np.arange(node.size) < n_old, masks)
+
+
+def _survivors_3d(
+    node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, s: np.ndarray,
+    old: np.ndarray,
+) -> np.ndarray:
+    """The exact Pareto filter on ``(L, r, s)`` per ``(node, mask)``, old entries first on ties.
+
+    In order of ``(L, r, s, new)`` an entry is dominated iff an earlier one of its group has
+    ``r' <= r`` and ``s' <= s``; each group keeps its undominated ``(r, s)`` as a staircase
+    (``r`` increasing, ``s`` decreasing), so the test is one bisection.
+    """
+    order = np.lexsort((~old, s, r, L, mask, node))
+    keep = np.zeros(node.size, dtype=bool)
+    stairs: dict[tuple[int, int], tuple[list[float], list[float]]] = {}
+    for i, j, m, ri, si in zip(
+        order.tolist(), node[order].tolist(), mask[order].tolist(), r[order].tolist(),
+        s[order].tolist(),
+    ):
+        rs, ss = stairs.setdefault((j, m), ([], []))
+        at = bisect.bisect_right(rs, ri) - 1
+        if at >= 0 and ss[at] <= si:
+            continue
+        keep[i] = True
+        lo = bisect.bisect_left(rs, ri)
+        hi = lo
+        while hi < len(rs) and ss[hi] >= si:
+            hi += 1
+        rs[lo:hi], ss[lo:hi] = [ri], [si]
+    return keep
+
+
+def _survivors_2d(
+    node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, old: np.ndarray,
+    masks: bool,
+) -> np.ndarray:
+    """:func:`_survivors` with one residual: a running minimum over sorted groups."""
+    is_new = ~old
     order = np.lexsort((is_new, r, L, mask, node) if masks else (is_new, r, L, node))
     s_node = node[order]
     first = np.empty(order.size, dtype=bool)
@@ -323,9 +396,10 @@ def _extend(
     bound: _Bound | None,
     corners: _Corners,
     stats: LabelStats,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, ...]:
     """Extend labels ``a .. b - 1`` of ``layer`` along all their arcs; return the candidates
-    ``(point, mask, L, r, parent)`` that meet the limits, the bounds and the corner test."""
+    ``(point, mask, L, r, s, parent)`` that meet the limits, the bounds and the corner test
+    (``s`` the second residual, all zero without a failure cap)."""
     indptr, heads, lengths = instance.arcs.indptr, instance.arcs.heads, instance.arcs.lengths
     delta = instance.params.delta
     cnt = indptr[layer.node[a:b] + 1] - indptr[layer.node[a:b]]
@@ -348,15 +422,20 @@ def _extend(
     idx = np.flatnonzero(ok)
     arc, src = arc[idx], src[idx]
     r = np.where(t.head_vertical[arc], hp[idx], vp[idx])
-    if not t.use_masks:
+    second = np.zeros(idx.size)
+    if t.two_residuals:
+        capped = t.head_capped[arc]
+        corrected = np.where(t.head_vertical[arc], vp[idx], hp[idx])
+        second[capped] = np.minimum(corrected[capped], t.cap)
+    if t.use_corners:
         # Cheap first pass: drop what a point's corner labels already dominate.
         j, Lj = heads[arc], Lp[idx]
         free = ((Lj < corners.L1[j]) | (r < corners.r1[j])) & (
             (Lj < corners.L2[j]) | (r < corners.r2[j])
         )
         stats.dominated += int(free.size - np.count_nonzero(free))
-        idx, arc, src, r = idx[free], arc[free], src[free], r[free]
-    return heads[arc], layer.mask[src] | t.head_bit[arc], Lp[idx], r, layer.label[src]
+        idx, arc, src, r, second = idx[free], arc[free], src[free], r[free], second[free]
+    return heads[arc], layer.mask[src] | t.head_bit[arc], Lp[idx], r, second, layer.label[src]
 
 
 def _search(
@@ -370,24 +449,27 @@ def _search(
     beam: int | None,
     deadline: float,
     stats: LabelStats,
+    cap: float | None = None,
 ) -> tuple[list[tuple[int, float, list[int]]], bool]:
     """One layered search; return its front arrivals and whether it ran to the end.
 
     With ``first_only``, stop at the first arrival at B. With ``beam`` set, only that many
-    labels per layer are kept: a heuristic, not exact.
+    labels per layer are kept: a heuristic, not exact. With ``cap``, every correction at an
+    unreliable point fails (see :func:`label_front`).
     """
     end, delta, theta = instance.end, instance.params.delta, instance.params.theta
-    t = _Arcs(instance, critical)
+    t = _Arcs(instance, critical, cap)
     indptr = instance.arcs.indptr
     labels = _Labels()
     f_lab = labels.extend(np.array([instance.start]), np.array([-1]))
     f_node = np.array([instance.start], dtype=np.int64)
-    f_L, f_r, f_mask = np.zeros(1), np.zeros(1), t.node_bit[f_node]
+    f_L, f_r, f_s, f_mask = np.zeros(1), np.zeros(1), np.zeros(1), t.node_bit[f_node]
     kept = {
         "node": np.empty(0, dtype=np.int64),
         "mask": np.empty(0, dtype=np.uint64),
         "L": np.empty(0),
         "r": np.empty(0),
+        "s": np.empty(0),
     }
     corners = _Corners(instance.n)
     arrivals: list[tuple[int, float, list[int]]] = []
@@ -396,8 +478,8 @@ def _search(
         stats.layers += 1
         if time.perf_counter() > deadline:
             return arrivals, False
-        fv = np.where(t.vertical[f_node], 0.0, f_r)
-        fh = np.where(t.vertical[f_node], f_r, 0.0)
+        fv = np.where(t.vertical[f_node], f_s, f_r)
+        fh = np.where(t.vertical[f_node], f_r, f_s)
         dB = t.to_end[f_node]
         arrive = f_L + dB
         ok = (fv + delta * dB < theta) & (fh + delta * dB < theta)
@@ -425,28 +507,36 @@ def _search(
             parts.append(_extend(instance, t, layer, a, b, bound, corners, stats))
         if not parts:
             break
-        c_node, c_mask, c_L, c_r, c_parent = (np.concatenate(col) for col in zip(*parts))
+        c_node, c_mask, c_L, c_r, c_s, c_parent = (np.concatenate(col) for col in zip(*parts))
         touched = np.zeros(instance.n, dtype=bool)
         touched[c_node] = True
         old = touched[kept["node"]]
         merged = {
             key: np.concatenate([kept[key][old], new])
-            for key, new in zip(("node", "mask", "L", "r"), (c_node, c_mask, c_L, c_r))
+            for key, new in zip(("node", "mask", "L", "r", "s"), (c_node, c_mask, c_L, c_r, c_s))
         }
         n_old = int(np.count_nonzero(old))
         keep = _survivors(
-            merged["node"], merged["mask"], merged["L"], merged["r"], n_old, t.use_masks
+            merged["node"],
+            merged["mask"],
+            merged["L"],
+            merged["r"],
+            n_old,
+            t.use_masks,
+            merged["s"] if t.two_residuals else None,
         )
         stats.dominated += int(keep.size - np.count_nonzero(keep))
         kept = {key: np.concatenate([kept[key][~old], merged[key][keep]]) for key in kept}
         new = keep[n_old:]
-        f_node, f_mask, f_L, f_r = c_node[new], c_mask[new], c_L[new], c_r[new]
+        f_node, f_mask, f_L, f_r, f_s = c_node[new], c_mask[new], c_L[new], c_r[new], c_s[new]
         f_lab = labels.extend(f_node, c_parent[new])
         stats.labels += int(f_node.size)
         corners.update(f_node, f_L, f_r)
         if beam is not None and f_node.size > beam:
             pick = np.lexsort((f_L + t.lb[f_node], t.needed[f_node]))[:beam]
-            f_node, f_mask, f_L, f_r, f_lab = (a[pick] for a in (f_node, f_mask, f_L, f_r, f_lab))
+            f_node, f_mask, f_L, f_r, f_s, f_lab = (
+                a[pick] for a in (f_node, f_mask, f_L, f_r, f_s, f_lab)
+            )
         k += 1
     return arrivals, True
 
@@ -471,8 +561,15 @@ def label_front(
     upper_bounds: Sequence[Sequence[int]] = (),
     prune: bool = True,
     beam_width: int | None = BEAM_WIDTH,
+    failure_cap: float | None = None,
 ) -> LabelFront:
     """Compute the exact Pareto front of Problem 1 by label-setting.
+
+    With ``failure_cap`` it is the front of the flight in which every correction at an
+    unreliable point fails and leaves ``min(error, failure_cap)`` (Problem 3's probability-1
+    paths, :mod:`uavplan.solvers.problem3`): a label then carries that leftover as a second
+    residual, and dominance compares ``(k, L, r, s)`` -- still safe, since the limits are
+    monotone in both errors and ``min(., cap)`` is monotone.
 
     Parameters
     ----------
@@ -493,6 +590,8 @@ def label_front(
     beam_width
         Labels per layer of the upper-bound beam search run first; ``None`` skips it. Only
         used with ``prune``.
+    failure_cap
+        Solve the all-fail flight with this cap (``None``: Problem 1).
 
     Returns
     -------
@@ -508,11 +607,12 @@ def label_front(
     stats = LabelStats()
     known = _Known()
     for rows in upper_bounds:
-        report = check(instance, instance.ids_of(list(rows)))
-        if not report.feasible:
+        report = _checked(instance, instance.ids_of(list(rows)), failure_cap)
+        if report is None or not report.feasible:
+            reason = "it is not certain" if report is None else report.violations[0]
             raise CheckerRejected(
-                f"a given incumbent {list(report.path)} (an upper-bound path) is infeasible: "
-                f"{report.violations[0]}"
+                f"a given incumbent {instance.ids_of(list(rows))} (an upper-bound path) is "
+                f"infeasible: {reason}"
             )
         known.add(report.corrections, report.length, list(rows))
     if prune and beam_width is not None:
@@ -526,6 +626,7 @@ def label_front(
             beam=beam_width,
             deadline=deadline,
             stats=LabelStats(),
+            cap=failure_cap,
         )
         stats.beam_seconds = time.perf_counter() - began
     stats.upper_bound_paths = len(known.points)
@@ -547,6 +648,7 @@ def label_front(
             beam=None,
             deadline=deadline,
             stats=stats,
+            cap=failure_cap,
         )
         front = _pareto(arrivals + (known.points if prune else []))
         if first_only:
@@ -558,6 +660,16 @@ def label_front(
         critical = critical + [r for r in repeated if r not in critical]
         if len(critical) > MAX_CRITICAL:
             raise RuntimeError(f"more than {MAX_CRITICAL} critical points needed for elementarity")
+
+
+def _checked(instance: Instance, path: list[int], failure_cap: float | None) -> CheckReport | None:
+    """The checker's report on ``path``; with a failure cap, ``None`` unless the path reaches B
+    with probability 1 (by the monotonicity theorem of :mod:`uavplan.model.reliability`, iff
+    the all-fail flight arrives, for any success probability below 1)."""
+    if failure_cap is None:
+        return check(instance, path)
+    report = check(instance, path, problem=3, reliability=Reliability(0.5, failure_cap))
+    return report if report.exact_probability == 1 else None
 
 
 def beam_paths(

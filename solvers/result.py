@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from enum import Enum
+from fractions import Fraction
 from typing import Any
 
-from ..model import CheckReport, Instance, Turning, check
+from ..model import CheckReport, Instance, Reliability, Turning, check
 
 
 class Status(str, Enum):
@@ -53,6 +54,10 @@ class FrontPoint:
         chord relaxation's bound on the flown length.
     sequences
         Problem 2 only: sequences with at most ``corrections`` corrections flown under turning.
+    probability_bound
+        Problem 3 only: a proved upper bound on the success probability the point competes
+        for (its own probability when it is proved optimal). The probability itself is the
+        checker's, ``report.probability``.
     """
 
     corrections: int
@@ -63,6 +68,12 @@ class FrontPoint:
     report: CheckReport = field(repr=False, compare=False)
     lower_bound: float | None = None
     sequences: int | None = None
+    probability_bound: float | None = None
+
+    @property
+    def probability(self) -> float | None:
+        """Problem 3: the checker's probability of reaching B along the path."""
+        return self.report.probability
 
     @property
     def gap(self) -> float:
@@ -84,6 +95,10 @@ class FrontPoint:
             out["chord_length"] = self.report.chord_length
         if self.sequences is not None:
             out["sequences"] = self.sequences
+        if self.report.reliability is not None:
+            out["probability"] = self.report.probability
+            out["probability_fraction"] = str(self.report.exact_probability)
+            out["probability_bound"] = self.probability_bound
         return out
 
 
@@ -97,21 +112,33 @@ def certified_point(
     turning: Turning | None = None,
     lower_bound: float | None = None,
     sequences: int | None = None,
+    reliability: Reliability | None = None,
+    probability: Fraction | None = None,
+    probability_bound: float | None = None,
 ) -> FrontPoint:
     """Pass ``path`` (point numbers) through the checker and build its front point.
 
-    With ``turning`` the path is checked as a Problem 2 path flown under it.
+    With ``turning`` the path is checked as a Problem 2 path flown under it; with
+    ``reliability`` as a Problem 3 path, whose exact probability must then equal
+    ``probability`` (the method's own computation) when that is given.
 
     Raises
     ------
     CheckerRejected
-        If the checker finds the path infeasible: ``method`` has a bug.
+        If the checker finds the path infeasible, or a different probability: ``method`` has
+        a bug.
     """
-    report = check(instance, path, problem=1 if turning is None else 2, turning=turning)
+    problem = 2 if turning is not None else 3 if reliability is not None else 1
+    report = check(instance, path, problem=problem, turning=turning, reliability=reliability)
     if not report.feasible:
         raise CheckerRejected(
             f"{method} returned path {list(path)} that the checker rejects: "
             f"{report.first_violation}"
+        )
+    if probability is not None and report.exact_probability != probability:
+        raise CheckerRejected(
+            f"{method} gives path {list(path)} the probability {probability}, the checker "
+            f"{report.exact_probability}"
         )
     return FrontPoint(
         report.corrections,
@@ -122,6 +149,7 @@ def certified_point(
         report,
         lower_bound,
         sequences,
+        probability_bound,
     )
 
 
@@ -140,7 +168,11 @@ class Result:
     stats
         Method-specific counters (labels, nodes, solves).
     problem
-        1, or 2 with ``turning`` the settings the front was flown under.
+        1, or 2 with ``turning`` the settings the front was flown under, or 3 with
+        ``reliability`` the correction model.
+    provers
+        The exact methods whose proofs the optimal points carry (default: ``method``, or
+        label and milp for ``certify``).
     """
 
     instance: str
@@ -153,6 +185,8 @@ class Result:
     stats: dict[str, Any] = field(default_factory=dict)
     problem: int = 1
     turning: Turning | None = None
+    reliability: Reliability | None = None
+    provers: tuple[str, ...] | None = None
 
     @property
     def feasible(self) -> bool:
@@ -174,12 +208,16 @@ class Result:
         }
         if self.turning is not None:
             out["turning"] = self.turning.as_dict()
+        if self.reliability is not None:
+            out["reliability"] = self.reliability.as_dict()
         return out
 
     def proved_by(self, point: FrontPoint) -> list[str]:
         """The exact methods that proved ``point`` optimal (none if it is not proved)."""
         if point.status is not Status.OPTIMAL:
             return []
+        if self.provers is not None:
+            return list(self.provers)
         return ["label", "milp"] if self.method == "certify" else [self.method]
 
     def summary(self) -> str:
@@ -191,6 +229,8 @@ class Result:
         if self.turning is not None:
             head += f"\n{self.turning.describe()}; length is the flown length, lower bound the "
             head += "Problem 1 optimum (chords)"
+        if self.reliability is not None:
+            head += f"\n{self.reliability.describe()}"
         if not self.front:
             what = (
                 "infeasible"
@@ -198,6 +238,8 @@ class Result:
                 else f"no path found ({self.status.value})"
             )
             return f"{head}\n{what}: {self.reason}"
+        if self.reliability is not None:
+            return "\n".join([head, *self._probability_rows()])
         turning = self.turning is not None
         extra = f"  {'lower bound':>14}  {'sequences':>9}" if turning else ""
         rows = [
@@ -217,3 +259,18 @@ class Result:
             )
         tail = f"status {self.status.value}, runtime {self.runtime:.2f} s"
         return "\n".join([head, *rows, tail])
+
+    def _probability_rows(self) -> list[str]:
+        rows = [
+            f"{'corrections':>11}  {'length (m)':>14}  {'probability':>11}  {'bound':>8}  "
+            f"{'status':<10}  {'proved by':<14}  path"
+        ]
+        for p in self.front:
+            bound = "-" if p.probability_bound is None else f"{p.probability_bound:.6g}"
+            proof = "+".join(self.proved_by(p)) or "-"
+            rows.append(
+                f"{p.corrections:>11}  {p.length:14.4f}  {p.probability:11.6g}  {bound:>8}  "
+                f"{p.status.value:<10}  {proof:<14}  " + "-".join(map(str, p.path))
+            )
+        rows.append(f"status {self.status.value}, runtime {self.runtime:.2f} s")
+        return rows
