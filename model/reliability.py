@@ -91,7 +91,7 @@ class Reliability:
         return _exact(self.success)
 
     @property
-    def certain_failures(self) -> bool:
+    def can_fail(self) -> bool:
         """Whether a failure has positive probability (``success < 1``)."""
         return self.success < 1.0
 

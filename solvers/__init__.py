@@ -1,12 +1,14 @@
 """How the problem is solved exactly: label-setting, the MILP on four backends, certification,
-and Problem 2's enumerations under turning."""
+Problem 2's enumerations under turning, and Problem 3's searches over outcome distributions."""
 
 from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
 from .front import METHODS, OBJECTIVES, CertificationError, solve
 from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
 from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
 from .problem2 import solve_turning
+from .problem3 import solve_reliability
 from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
+from .probability import branch_and_bound, enumerate_budget
 from .turning import TurningFront, turning_front
 from .turning_milp import milp_turning_front
 
@@ -17,6 +19,8 @@ __all__ = [
     "Backend",
     "SolveRequest",
     "beam_paths",
+    "branch_and_bound",
+    "enumerate_budget",
     "eq14_weights",
     "make_backend",
     "milp_front",
@@ -36,6 +40,7 @@ __all__ = [
     "milp_turning_front",
     "same_length",
     "solve",
+    "solve_reliability",
     "solve_turning",
     "turning_front",
     "TurningFront",

@@ -1,5 +1,6 @@
-"""One entry point for Problems 1 and 2: the front by label-setting, by MILP, or certified by
-both (Problem 2, ``problem=2``, is delegated to :mod:`uavplan.solvers.problem2`).
+"""One entry point for Problems 1, 2 and 3: the front by label-setting, by MILP, or certified
+by both (Problem 2, ``problem=2``, is delegated to :mod:`uavplan.solvers.problem2`, Problem 3,
+``problem=3``, to :mod:`uavplan.solvers.problem3`).
 
 Objectives
     ``pareto``: the whole (corrections, length) front, sorted by corrections;
@@ -22,10 +23,11 @@ import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from ..model import Instance, Turning, reachability_issue
+from ..model import Instance, Reliability, Turning, reachability_issue
 from .labeling import BEAM_WIDTH, label_front
 from .milp import eq14_weights, milp_front
 from .problem2 import solve_turning
+from .problem3 import solve_reliability
 from .result import (
     CertificationError,
     CheckerRejected,
@@ -54,8 +56,10 @@ def solve(
     incumbents: Sequence[Sequence[int]] = (),
     problem: int = 1,
     turning: Turning | None = None,
+    reliability: Reliability | None = None,
+    budget: int | None = None,
 ) -> Result:
-    """Solve Problem 1 (or 2) exactly and return the front.
+    """Solve Problem 1 (or 2, or 3) exactly and return the front.
 
     Parameters
     ----------
@@ -85,7 +89,25 @@ def solve(
         ``problem=2`` flies every leg under ``turning`` (default: the geometric model, the
         instance's radius, a free heading at A) and solves by
         :func:`~uavplan.solvers.problem2.solve_turning`; ``start`` and ``warm`` do not apply.
+    reliability, budget
+        ``problem=3`` solves under unreliable corrections by
+        :func:`~uavplan.solvers.problem3.solve_reliability`: ``objective`` is ``prob1``,
+        ``max-probability`` or ``tradeoff``, ``method`` ``label``, ``bnb``, ``enumerate`` or
+        ``certify`` (``"label"``, the default, means the objective's first method), and
+        ``budget`` the correction budget.
     """
+    if problem == 3:
+        return solve_reliability(
+            instance,
+            reliability,
+            "prob1" if objective == "pareto" else objective,
+            None if method == "label" and objective != "prob1" else method,
+            budget=budget,
+            time_limit=time_limit,
+            progress=progress,
+        )
+    if budget is not None or reliability is not None:
+        raise ValueError("budget and reliability are Problem 3 settings (problem=3)")
     if problem == 2:
         return solve_turning(
             instance,
@@ -100,7 +122,7 @@ def solve(
             incumbents=incumbents,
         )
     if problem != 1:
-        raise ValueError(f"unknown problem {problem!r} (expected 1 or 2)")
+        raise ValueError(f"unknown problem {problem!r} (expected 1, 2 or 3)")
     if method not in METHODS:
         raise ValueError(f"unknown method {method!r} (expected one of {', '.join(METHODS)})")
     if objective not in OBJECTIVES:

@@ -413,3 +413,68 @@ def _stairs(
         else:
             stairs.append(step)
     return tuple(stairs)
+
+
+def enumerate_budget(
+    instance: Instance,
+    reliability: Reliability,
+    budget: int,
+    *,
+    goal: str = "lexicographic",
+    time_limit: float | None = None,
+    max_paths: int = 200_000,
+) -> SearchResult:
+    """The same answers as :func:`branch_and_bound` by listing every path (small budgets).
+
+    A depth-first listing of every elementary path with at most ``budget`` corrections that
+    is feasible when every correction succeeds (the paths of positive probability), cut only
+    where the Problem 1 cost to go shows no completion within the budget. Each path's
+    probability comes from the checker's exact propagation
+    (:func:`uavplan.model.reliability.success_probability`); nothing of the branch and bound's
+    distributions or pruning is used. Stops, incomplete, after ``max_paths`` paths.
+    """
+    from ..model import success_probability
+
+    began = time.perf_counter()
+    deadline = began + (math.inf if time_limit is None else time_limit)
+    prm, arcs = instance.params, instance.arcs
+    C = CostToGo(instance, corrections=True)
+    limits = {Kind.VERTICAL: (prm.alpha1, prm.alpha2), Kind.HORIZONTAL: (prm.beta1, prm.beta2)}
+    kinds = [Kind(int(k)) for k in instance.kinds]
+    target = _Goal(goal, [], Fraction(0))
+    stats = SearchStats()
+    stack: list[tuple[list[int], float, float, float]] = [([instance.start], 0.0, 0.0, 0.0)]
+    reason = None
+    while stack:
+        if stats.arrivals >= max_paths or time.perf_counter() > deadline:
+            reason = (
+                f"path limit {max_paths} reached"
+                if stats.arrivals >= max_paths
+                else f"time limit {time_limit:g} s reached"
+            )
+            break
+        rows, L, v, h = stack.pop()
+        stats.nodes += 1
+        s = arcs.out(rows[-1])
+        for j, d in zip(arcs.heads[s].tolist(), arcs.lengths[s].tolist()):
+            v1, h1 = v + prm.delta * d, h + prm.delta * d
+            if j == instance.end:
+                if v1 < prm.theta and h1 < prm.theta:
+                    path = rows + [j]
+                    p = success_probability(instance, instance.ids_of(path), reliability)
+                    stats.arrivals += 1
+                    target.offer(Found(p, len(rows) - 1, L + d, tuple(path)))
+                continue
+            if j in rows or len(rows) > budget:
+                continue
+            vmax, hmax = limits[kinds[j]]
+            if v1 > vmax or h1 > hmax:
+                continue
+            vertical = kinds[j] is Kind.VERTICAL
+            residual = h1 if vertical else v1
+            if len(rows) + C(np.array([j]), np.array([residual]))[0] > budget:
+                continue
+            stack.append((rows + [j], L + d, 0.0 if vertical else v1, h1 if vertical else 0.0))
+    stats.seconds = time.perf_counter() - began
+    best = target.best_probability()
+    return SearchResult(target.points, not stack and reason is None, best if reason is None else Fraction(1), stats, reason)

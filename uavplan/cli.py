@@ -2,6 +2,8 @@
 
 ``--problem 2`` (solve, compare, check) flies every leg under a turning radius: ``--radius``,
 ``--heading-at-a`` and ``--turn-model`` say how (see :mod:`uavplan.model.turning`).
+``--problem 3`` (solve, check) makes corrections at unreliable points fail with probability
+1 - ``--success``, leaving min(error, ``--cap``) (see :mod:`uavplan.model.reliability`).
 
 Exit codes: 0 success (``check``: feasible); 1 no path (``solve``: infeasible, none found
 within the time limit, or none found by a heuristic) or an infeasible path (``check``); 2 bad
@@ -33,10 +35,12 @@ from .model import (
     Instance,
     InstanceError,
     ParameterError,
+    Reliability,
     Turning,
     check,
     generate,
     load,
+    simulate,
     write_instance,
 )
 from .model.formulation import FORMULATIONS
@@ -54,6 +58,10 @@ from .solvers import (
     Status,
     solve,
 )
+from .solvers.problem3 import METHODS as PROBABILITY_METHODS
+from .solvers.problem3 import OBJECTIVES as PROBABILITY_OBJECTIVES
+from .solvers.problem3 import ROUTES as PROBABILITY_ROUTES
+from .solvers.problem3 import default_method
 
 
 class UsageError(Exception):
@@ -81,14 +89,15 @@ def _add_instance_args(p: argparse.ArgumentParser) -> None:
         g.add_argument(f"--{name}", type=float, metavar="X")
 
 
-def _add_problem_args(p: argparse.ArgumentParser, what: str) -> None:
+def _add_problem_args(p: argparse.ArgumentParser, what: str, problems: tuple[int, ...]) -> None:
     g = p.add_argument_group("problem")
+    third = "; 3: unreliable corrections (straight legs)" if 3 in problems else ""
     g.add_argument(
         "--problem",
         type=int,
-        choices=[1, 2],
+        choices=problems,
         default=1,
-        help=f"1: straight legs; 2: {what} under a minimum turning radius (default: 1)",
+        help=f"1: straight legs; 2: {what} under a minimum turning radius{third} (default: 1)",
     )
     g.add_argument(
         "--radius",
@@ -108,6 +117,20 @@ def _add_problem_args(p: argparse.ArgumentParser, what: str) -> None:
         help="Problem 2: geometric (turn on the circle, then straight) or paper (its Eqs. "
         "23-26) (default: geometric)",
     )
+    if 3 in problems:
+        g.add_argument(
+            "--success",
+            type=float,
+            metavar="P",
+            help="Problem 3: probability in (0, 1] that a correction at an unreliable point "
+            "succeeds (default: the instance's, 0.8)",
+        )
+        g.add_argument(
+            "--cap",
+            type=float,
+            metavar="E",
+            help="Problem 3: a failed correction leaves min(error, E) (default: the instance's, 5)",
+        )
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -119,22 +142,32 @@ def build_parser() -> argparse.ArgumentParser:
         "solve", help="the exact front (label-setting, MILP or both) or a heuristic's path"
     )
     _add_instance_args(s)
-    _add_problem_args(s, "every leg flown")
+    _add_problem_args(s, "every leg flown", (1, 2, 3))
     s.add_argument(
         "--method",
-        choices=(*METHODS, *HEURISTICS),
-        default="label",
+        choices=(*dict.fromkeys((*METHODS, *PROBABILITY_METHODS)), *HEURISTICS),
         help="label: label-setting (Problem 2: label enumeration); milp: the MILP on "
         "--backend (Problem 2: no-good enumeration); certify: both, which must agree; "
-        "ga / ga-traditional: the improved adaptive / traditional GA; astar / astar-basic: "
-        "the improved sparse / basic A* (default: label)",
+        "Problem 3: label or bnb (prob1), bnb or enumerate (max-probability, tradeoff), or "
+        "certify; ga / ga-traditional: the improved adaptive / traditional GA; astar / "
+        "astar-basic: the improved sparse / basic A* (default: label; Problem 3: the "
+        "objective's first method)",
     )
     s.add_argument(
         "--objective",
-        choices=OBJECTIVES,
+        choices=(*OBJECTIVES, *PROBABILITY_OBJECTIVES),
         help="exact methods: pareto, the whole front (ε-constraint); min-corrections / "
         "min-length: the two lexicographic orders; weighted: Eq. 14 with --preference "
-        "(default: pareto)",
+        "(default: pareto). Problem 3: prob1, the front of paths certain to arrive; "
+        "max-probability, the likeliest path within --budget; tradeoff, every non-dominated "
+        "(probability, corrections, length) within --budget (default: prob1)",
+    )
+    s.add_argument(
+        "--budget",
+        type=int,
+        metavar="K",
+        help="Problem 3: at most K corrections (default: the fewest possible for "
+        "max-probability, the cheapest probability-1 budget for tradeoff, none for prob1)",
     )
     s.add_argument(
         "--preference",
@@ -159,17 +192,15 @@ def build_parser() -> argparse.ArgumentParser:
         + ")",
     )
     mip = s.add_argument_group("MILP options")
-    mip.add_argument("--backend", choices=BACKENDS, default="highs", help="(default: highs)")
+    mip.add_argument("--backend", choices=BACKENDS, help="(default: highs)")
     mip.add_argument(
         "--formulation",
         choices=FORMULATIONS,
-        default="arc-flow",
         help="big-m: the paper's model; arc-flow: strengthened (default: arc-flow)",
     )
     mip.add_argument(
         "--start",
         choices=(*STARTS, *WARM_SOURCES),
-        default="greedy",
         help="first incumbents: none, greedy (width-1 beam; label-setting: its own beam), "
         "label (label-setting; not with certify), astar or ga (the heuristics' paths only; "
         "label-setting takes them as upper bounds) (default: greedy)",
@@ -190,7 +221,7 @@ def build_parser() -> argparse.ArgumentParser:
         "compare", help="the heuristics against the exact front: methods x seeds, one table"
     )
     _add_instance_args(m)
-    _add_problem_args(m, "every leg flown")
+    _add_problem_args(m, "every leg flown", (1, 2))
     m.add_argument(
         "--seeds", type=int, default=10, metavar="N", help="seeds 0..N-1 of the GAs (default: 10)"
     )
@@ -213,8 +244,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     c = sub.add_parser("check", help="check a path with the independent checker")
     _add_instance_args(c)
-    _add_problem_args(c, "the path flown")
+    _add_problem_args(c, "the path flown", (1, 2, 3))
     c.add_argument("--path", required=True, help="point numbers, comma-separated: 0,503,...,612")
+    c.add_argument(
+        "--simulate",
+        type=int,
+        metavar="N",
+        help="Problem 3: also fly N seeded random flights and compare with the exact probability",
+    )
+    c.add_argument("--seed", type=int, metavar="S", help="seed of --simulate (default: 0)")
     c.add_argument("--json", action="store_true")
 
     v = sub.add_parser("convert", help="write an instance in the project's own CSV format")
@@ -275,13 +313,13 @@ def _instance(args: argparse.Namespace) -> Instance:
 
 
 def _turning(args: argparse.Namespace, instance: Instance) -> Turning | None:
-    """The Problem 2 settings from the command line (``None`` for Problem 1)."""
+    """The Problem 2 settings from the command line (``None`` for Problems 1 and 3)."""
     given = {
         "--radius": args.radius,
         "--heading-at-a": args.heading_at_a,
         "--turn-model": args.turn_model,
     }
-    if args.problem == 1:
+    if args.problem != 2:
         for flag, value in given.items():
             if value is not None:
                 raise UsageError(f"{flag}: only used with --problem 2")
@@ -301,6 +339,23 @@ def _turning(args: argparse.Namespace, instance: Instance) -> Turning | None:
         if not any(heading):
             raise UsageError("--heading-at-a: the heading must not be the zero vector")
     return Turning(radius, heading, args.turn_model or "geometric")  # type: ignore[arg-type]
+
+
+def _reliability(args: argparse.Namespace, instance: Instance) -> Reliability | None:
+    """The Problem 3 settings from the command line (``None`` for Problems 1 and 2)."""
+    given = {"--success": getattr(args, "success", None), "--cap": getattr(args, "cap", None)}
+    if args.problem != 3:
+        for flag, value in given.items():
+            if value is not None:
+                raise UsageError(f"{flag}: only used with --problem 3")
+        return None
+    success = instance.params.success_probability if args.success is None else args.success
+    cap = instance.params.failure_cap if args.cap is None else args.cap
+    if not (math.isfinite(success) and 0.0 < success <= 1.0):
+        raise UsageError(f"--success: must be a probability in (0, 1], got {args.success!r}")
+    if not (math.isfinite(cap) and cap >= 0.0):
+        raise UsageError(f"--cap: must be an error >= 0, got {args.cap!r}")
+    return Reliability(success, cap)
 
 
 def _writable(path: str, suffix: str) -> None:
@@ -376,10 +431,53 @@ def _heuristic_usage(args: argparse.Namespace) -> None:
         raise UsageError("--preference: A* weighs with --weights, not --preference")
 
 
+def _problem3_usage(args: argparse.Namespace) -> None:
+    """Reject what does not apply to Problem 3, and Problem 3's options elsewhere."""
+    if args.problem != 3:
+        if args.budget is not None:
+            raise UsageError("--budget: only used with --problem 3")
+        if args.objective in PROBABILITY_OBJECTIVES:
+            raise UsageError(f"--objective {args.objective}: only used with --problem 3")
+        if args.method in ("bnb", "enumerate"):
+            raise UsageError(f"--method {args.method}: only used with --problem 3")
+        return
+    if args.method in HEURISTICS:
+        raise UsageError(f"--method {args.method}: the heuristics solve Problems 1 and 2")
+    objective = args.objective or "prob1"
+    if objective not in PROBABILITY_OBJECTIVES:
+        raise UsageError(
+            f"--objective {objective}: Problem 3 takes {', '.join(PROBABILITY_OBJECTIVES)}"
+        )
+    allowed = (*PROBABILITY_ROUTES[objective], "certify")
+    if args.method is not None and args.method not in allowed:
+        raise UsageError(
+            f"--method {args.method}: the {objective} objective takes {', '.join(allowed)}"
+        )
+    if args.budget is not None and args.budget < 0:
+        raise UsageError("--budget: must be a number of corrections >= 0")
+    for flag, value in (
+        ("--backend", args.backend),
+        ("--formulation", args.formulation),
+        ("--start", args.start),
+        ("--warm", args.warm),
+        ("--preference", args.preference),
+    ):
+        if value is not None:
+            raise UsageError(f"{flag}: not used by Problem 3's methods")
+
+
 def _solve(args: argparse.Namespace) -> int:
     if args.time_limit is not None and not (args.time_limit > 0 and math.isfinite(args.time_limit)):
         raise UsageError("--time-limit: must be a positive number of seconds")
+    _problem3_usage(args)
+    if args.problem == 3:
+        return _solve_problem3(args)
+    args.method = args.method or "label"
+    args.backend = args.backend or "highs"
+    args.formulation = args.formulation or "arc-flow"
     _heuristic_usage(args)
+    if args.start is None:
+        args.start = "greedy"
     heuristic = args.method in HEURISTICS
     objective = args.objective or "pareto"
     if not heuristic and objective == "weighted":
@@ -472,6 +570,54 @@ def _solve(args: argparse.Namespace) -> int:
             print(how)
         if args.plot and result.front:
             print(f"figure written to {args.plot}")
+    return 0 if result.front else 1
+
+
+def _solve_problem3(args: argparse.Namespace) -> int:
+    if args.plot:
+        _writable(args.plot, ".png")
+    instance = _instance(args)
+    _turning(args, instance)
+    reliability = _reliability(args, instance)
+    objective = args.objective or "prob1"
+    result = solve(
+        instance,
+        method=args.method or default_method(objective),
+        objective=objective,
+        time_limit=args.time_limit,
+        progress=_progress(args.quiet),
+        problem=3,
+        reliability=reliability,
+        budget=args.budget,
+    )
+    if args.plot and result.front:
+        from .plotting import plot_paths
+
+        plot_paths(
+            instance,
+            [p.report for p in result.front],
+            f"{instance.name}: Problem 3, {objective} ({result.method})",
+            args.plot,
+        )
+    if args.json:
+        print(_json(result.as_dict()))
+        return 0 if result.front else 1
+    print(result.summary())
+    for e in result.stats.get("problem1_optima", []):
+        print(
+            f"Problem 1 optimum with {e['corrections']} corrections ({e['length']:.4f} m): "
+            f"probability {e['probability']:.6g} (= {e['probability_fraction']})"
+        )
+    if result.status is Status.OPTIMAL:
+        provers = result.proved_by(result.front[0]) if result.front else []
+        print(
+            f"certified: {' and '.join(provers)} agree on every point"
+            if len(provers) > 1
+            else f"proved optimal by {''.join(provers) or result.method}; --method certify "
+            "cross-checks it with the objective's other exact method"
+        )
+    if args.plot and result.front:
+        print(f"figure written to {args.plot}")
     return 0 if result.front else 1
 
 
@@ -582,13 +728,33 @@ def _compare(args: argparse.Namespace) -> int:
 
 def _check(args: argparse.Namespace) -> int:
     path = _parse_path(args.path)
+    if args.problem != 3 and (args.simulate is not None or args.seed is not None):
+        raise UsageError("--simulate: only used with --problem 3")
+    if args.simulate is None and args.seed is not None:
+        raise UsageError("--seed: only used with --simulate")
+    if args.simulate is not None and args.simulate < 1:
+        raise UsageError("--simulate: must be at least 1 flight")
     instance = _instance(args)
     turning = _turning(args, instance)
-    report = check(instance, path, problem=args.problem, turning=turning)
+    reliability = _reliability(args, instance)
+    report = check(instance, path, problem=args.problem, turning=turning, reliability=reliability)
+    sim = None
+    if args.simulate is not None and reliability is not None and report.legs:
+        sim = simulate(instance, path, reliability, args.simulate, seed=args.seed or 0)
     if args.json:
-        print(_json(report.as_dict()))
+        out = report.as_dict()
+        if sim is not None:
+            out["simulation"] = {**sim.as_dict(), "contains_exact": sim.contains(report.probability or 0.0)}
+        print(_json(out))
     else:
         print(report.summary())
+        if sim is not None:
+            inside = "contains" if sim.contains(report.probability or 0.0) else "DOES NOT contain"
+            print(
+                f"simulated {sim.flights} flights (seed {sim.seed}): {sim.arrived} reached B, "
+                f"estimate {sim.estimate:.6g}, {100 * sim.confidence:g} % interval "
+                f"[{sim.low:.6g}, {sim.high:.6g}], which {inside} the exact probability"
+            )
     return 0 if report.feasible else 1
 
 
