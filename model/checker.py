@@ -141,7 +141,7 @@ class CheckReport:
         return pd.DataFrame([asdict(leg) for leg in self.legs], columns=self._columns())
 
     def _columns(self) -> list[str]:
-        hidden = () if self.problem == 2 else _TURN_COLUMNS
+        hidden: tuple[str, ...] = () if self.problem == 2 else _TURN_COLUMNS
         if self.problem != 3:
             hidden += _PROBABILITY_COLUMNS
         return [c for c in Leg.__annotations__ if c not in hidden]

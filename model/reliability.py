@@ -223,7 +223,9 @@ def enumerate_outcomes(
     """
     legs = _legs(instance, [int(q) for q in path])
     chances = [
-        i for i, (_, kind, unrel, _) in enumerate(legs) if unrel and kind in (Kind.VERTICAL, Kind.HORIZONTAL)
+        i
+        for i, (_, kind, unrel, _) in enumerate(legs)
+        if unrel and kind in (Kind.VERTICAL, Kind.HORIZONTAL)
     ]
     if len(chances) > MAX_ENUMERATED:
         raise ValueError(
@@ -280,7 +282,7 @@ class Simulation:
         """Whether ``probability`` lies in the confidence interval."""
         return self.low <= probability <= self.high
 
-    def as_dict(self) -> dict[str, float | int]:
+    def as_dict(self) -> dict[str, float | int | list[float]]:
         return {
             "flights": self.flights,
             "arrived": self.arrived,

@@ -5,10 +5,10 @@ from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
 from .front import METHODS, OBJECTIVES, CertificationError, solve
 from .labeling import LabelFront, beam_paths, enumerate_paths, label_front
 from .milp import STARTS, WARM, eq14_weights, milp_front, weighted_ranges
+from .probability import branch_and_bound, enumerate_budget
 from .problem2 import solve_turning
 from .problem3 import solve_reliability
 from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
-from .probability import branch_and_bound, enumerate_budget
 from .turning import TurningFront, turning_front
 from .turning_milp import milp_turning_front
 

@@ -230,7 +230,7 @@ class _Arcs:
             self.node_bit[row] = np.uint64(1 << b)
         self.head_bit = self.node_bit[heads]
         self.use_masks = bool(critical)
-        self.cap = cap
+        self.cap = 0.0 if cap is None else cap
         self.head_capped = (
             np.zeros(heads.size, dtype=bool) if cap is None else instance.unreliable[heads]
         )
@@ -303,8 +303,9 @@ def _survivors(
         keep = np.empty(node.size, dtype=bool)
         narrow = np.flatnonzero(~wide)
         old = np.arange(node.size) < n_old
-        keep[narrow] = _survivors_2d(node[narrow], mask[narrow], L[narrow], r[narrow],
-                                     old[narrow], masks)
+        keep[narrow] = _survivors_2d(
+            node[narrow], mask[narrow], L[narrow], r[narrow], old[narrow], masks
+        )
         idx = np.flatnonzero(wide)
         keep[idx] = _survivors_3d(node[idx], mask[idx], L[idx], r[idx], s[idx], old[idx])
         return keep
@@ -312,7 +313,11 @@ def _survivors(
 
 
 def _survivors_3d(
-    node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, s: np.ndarray,
+    node: np.ndarray,
+    mask: np.ndarray,
+    L: np.ndarray,
+    r: np.ndarray,
+    s: np.ndarray,
     old: np.ndarray,
 ) -> np.ndarray:
     """The exact Pareto filter on ``(L, r, s)`` per ``(node, mask)``, old entries first on ties.
@@ -325,7 +330,10 @@ def _survivors_3d(
     keep = np.zeros(node.size, dtype=bool)
     stairs: dict[tuple[int, int], tuple[list[float], list[float]]] = {}
     for i, j, m, ri, si in zip(
-        order.tolist(), node[order].tolist(), mask[order].tolist(), r[order].tolist(),
+        order.tolist(),
+        node[order].tolist(),
+        mask[order].tolist(),
+        r[order].tolist(),
         s[order].tolist(),
     ):
         rs, ss = stairs.setdefault((j, m), ([], []))
@@ -342,7 +350,11 @@ def _survivors_3d(
 
 
 def _survivors_2d(
-    node: np.ndarray, mask: np.ndarray, L: np.ndarray, r: np.ndarray, old: np.ndarray,
+    node: np.ndarray,
+    mask: np.ndarray,
+    L: np.ndarray,
+    r: np.ndarray,
+    old: np.ndarray,
     masks: bool,
 ) -> np.ndarray:
     """:func:`_survivors` with one residual: a running minimum over sorted groups."""

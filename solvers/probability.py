@@ -143,9 +143,7 @@ class _Goal:
         if any(self._dominates(g, f.probability, f.corrections, f.length) for g in self.points):
             return
         self.points = [
-            g
-            for g in self.points
-            if not self._dominates(f, g.probability, g.corrections, g.length)
+            g for g in self.points if not self._dominates(f, g.probability, g.corrections, g.length)
         ]
         self.points.append(f)
         self.points.sort(key=lambda g: (g.corrections, -g.probability, g.length))
@@ -287,7 +285,14 @@ def branch_and_bound(
     stats = SearchStats()
     start = instance.start
     root = _Node(
-        (start,), 0, 0.0, np.zeros(1), np.zeros(1), np.ones(1), [Fraction(1)], ((Fraction(1), 0, 0.0),)
+        (start,),
+        0,
+        0.0,
+        np.zeros(1),
+        np.zeros(1),
+        np.ones(1),
+        [Fraction(1)],
+        ((Fraction(1), 0, 0.0),),
     )
     stack = [root]
     reason = None
@@ -344,8 +349,10 @@ def _children(
         return []
     visited = np.zeros(net.instance.n, dtype=bool)
     visited[list(node.rows)] = True
-    ok = (~into_end & ~visited[j])[:, None] & (V <= net.vlim[j][:, None]) & (
-        H <= net.hlim[j][:, None]
+    ok = (
+        (~into_end & ~visited[j])[:, None]
+        & (V <= net.vlim[j][:, None])
+        & (H <= net.hlim[j][:, None])
     )
     vert = net.vertical[j][:, None]
     R = np.where(vert, H, V)  # the residual: the error the point does not correct
@@ -477,4 +484,10 @@ def enumerate_budget(
             stack.append((rows + [j], L + d, 0.0 if vertical else v1, h1 if vertical else 0.0))
     stats.seconds = time.perf_counter() - began
     best = target.best_probability()
-    return SearchResult(target.points, not stack and reason is None, best if reason is None else Fraction(1), stats, reason)
+    return SearchResult(
+        target.points,
+        not stack and reason is None,
+        best if reason is None else Fraction(1),
+        stats,
+        reason,
+    )

@@ -168,8 +168,19 @@ def solve_reliability(
         return min((L for kk, L, _ in p1 if kk <= k), default=float("inf"))
 
     if objective == "prob1":
-        return _prob1(instance, reliability, method, routes, budget, left, say, max_nodes,
-                      p1_bound, stats, result)
+        return _prob1(
+            instance,
+            reliability,
+            method,
+            routes,
+            budget,
+            left,
+            say,
+            max_nodes,
+            p1_bound,
+            stats,
+            result,
+        )
     if objective == "max-probability":
         K = fewest if budget is None else budget
         goal = "lexicographic"
@@ -215,9 +226,7 @@ def solve_reliability(
             "probability_bound": float(run.bound),
         }
     fronts = {
-        name: [
-            _point(instance, reliability, name, f, run, p1_bound) for f in run.points
-        ]
+        name: [_point(instance, reliability, name, f, run, p1_bound) for f in run.points]
         for name, run in runs.items()
     }
     if method == "certify" and all(r.complete for r in runs.values()):
@@ -257,7 +266,9 @@ def _agree(objective: str, fronts: dict[str, list[FrontPoint]]) -> None:
     (a_name, a), (b_name, b) = fronts.items()
 
     def values(points: list[FrontPoint]) -> list[tuple[int, Fraction, float]]:
-        return [(p.corrections, p.report.exact_probability or Fraction(0), p.length) for p in points]
+        return [
+            (p.corrections, p.report.exact_probability or Fraction(0), p.length) for p in points
+        ]
 
     va, vb = values(a), values(b)
     if len(va) != len(vb) or any(
@@ -332,8 +343,11 @@ def _prob1(
             )
             points = [(f.probability, f.corrections, f.length, list(f.rows)) for f in run.points]
             complete[name] = run.complete
-            stats[name] = {"nodes": run.stats.nodes, "pruned": run.stats.pruned,
-                           "seconds": run.stats.seconds}
+            stats[name] = {
+                "nodes": run.stats.nodes,
+                "pruned": run.stats.pruned,
+                "seconds": run.stats.seconds,
+            }
             if not run.complete:
                 reasons[name] = run.reason or "stopped"
         fronts[name] = [

@@ -191,8 +191,13 @@ def test_checker_reports_problem_3(dataset1):
 
 
 @pytest.mark.parametrize(
-    "kwargs, field", [({"success": 0.0}, "success"), ({"success": 1.5}, "success"),
-                      ({"cap": -1.0}, "cap"), ({"success": float("nan")}, "success")]
+    "kwargs, field",
+    [
+        ({"success": 0.0}, "success"),
+        ({"success": 1.5}, "success"),
+        ({"cap": -1.0}, "cap"),
+        ({"success": float("nan")}, "success"),
+    ],
 )
 def test_reliability_rejects_bad_settings(kwargs, field):
     with pytest.raises(ValueError, match=f"field '{field}'"):

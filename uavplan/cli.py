@@ -507,6 +507,7 @@ def _solve(args: argparse.Namespace) -> int:
         _writable(args.plot, ".png")
     instance = _instance(args)
     turning = _turning(args, instance)
+    _reliability(args, instance)
     progress = _progress(args.quiet)
 
     if heuristic:
@@ -744,7 +745,10 @@ def _check(args: argparse.Namespace) -> int:
     if args.json:
         out = report.as_dict()
         if sim is not None:
-            out["simulation"] = {**sim.as_dict(), "contains_exact": sim.contains(report.probability or 0.0)}
+            out["simulation"] = {
+                **sim.as_dict(),
+                "contains_exact": sim.contains(report.probability or 0.0),
+            }
         print(_json(out))
     else:
         print(report.summary())
