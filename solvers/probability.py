@@ -18,25 +18,28 @@ Bounds (backward, exact Problem 1 cost to go)
     residual r (the error j does not correct) has no completion within the budget K if
     ``k + 1 + C(j, r) > K``, whatever the later outcomes: such states are dropped from the
     node (they can never arrive), and the node's surviving mass is an upper bound on the
-    probability of every extension within the budget (masses are only ever lost). An
-    extension that must reach a probability π (the goal's floor, or the incumbent's
-    probability for the lexicographic goal) must bring to B a set of states of mass at least
-    π; taking the states in increasing residual, let ``r_π`` be the residual at which their
-    mass first reaches π. Such a set holds a state with residual at least ``r_π``, and the
-    completion is feasible from that state, so it has at least ``k + 1 + C(j, r_π)``
-    corrections and length at least ``L + d + G(j, r_π)`` (C and G grow with r). With
-    π = 0 this is the least residual, the all-success outcome; with π = 1 the largest, the
-    all-fail outcome.
+    probability of every extension within the budget (masses are only ever lost).
+
+    The staircase. Take the kept states in increasing residual r_1 <= r_2 <= ..., with masses
+    summing to c_1 < c_2 < ... An extension that arrives with probability p > c_(i-1) brings
+    to B a set of states of mass p, so one of them has residual at least r_i; the extension
+    is feasible from that state, hence has at least ``k_i = k + 1 + C(j, r_i)`` corrections
+    and length at least ``L_i = L + d + G(j, r_i)`` (C and G grow with r). So every
+    extension with probability in (c_(i-1), c_i] has at least k_i corrections and length at
+    least L_i: the node carries the steps (c_i, k_i, L_i). The first step is the
+    all-success outcome's bound, the last (c = the surviving mass) the all-fail outcome's.
 
 Goals
     ``lexicographic``: the largest probability, then the fewest corrections, then the
-    shortest length, among paths with at most K corrections. A node is pruned when its
-    optimistic vector (probability bound, corrections bound, length bound) is no better
-    lexicographically than the incumbent: every extension is then no better either.
-    ``front``: every non-dominated (probability, corrections, length) value with at most K
-    corrections, each with a path. A node is pruned when a found point has at least its
-    probability bound, at most its corrections bound and a length at most its length bound:
-    every extension is then dominated by (or equal to) that point.
+    shortest length, among paths with at most K corrections. ``front``: every non-dominated
+    (probability, corrections, length) value with at most K corrections, each with a path.
+    A ``floor`` restricts either to paths of at least that probability (1 for the
+    probability-1 front). A step (c, k, L) is *covered* when no path with probability at
+    most c, at least k corrections and length at least L can improve the goal: for the
+    lexicographic goal, (c, -k, -L) is no better lexicographically than the incumbent; for
+    the front, a found point has probability at least c, at most k corrections and length at
+    most L; for both, c below the floor. A node is pruned when all its steps are covered,
+    since each extension lies in one of them.
 
 Exactness
     The search is a depth-first enumeration of all elementary paths with at most K
@@ -56,7 +59,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -99,7 +102,6 @@ class SearchStats:
     nodes: int = 0
     pruned: int = 0
     arrivals: int = 0
-    exact_checks: int = 0
     seconds: float = 0.0
 
 
@@ -254,7 +256,6 @@ def branch_and_bound(
     incumbents: Sequence[Found] = (),
     time_limit: float | None = None,
     max_nodes: int = MAX_NODES,
-    verify: Callable[[Found], None] | None = None,
 ) -> SearchResult:
     """Search every elementary path with at most ``budget`` corrections (module docstring).
 
@@ -273,9 +274,6 @@ def branch_and_bound(
         prune.
     time_limit, max_nodes
         Limits; when one stops the search the result is not ``complete``.
-    verify
-        Called with each arrival that improves the goal, before it is accepted (the caller
-        passes the checker's exact probability test).
     """
     began = time.perf_counter()
     deadline = began + (math.inf if time_limit is None else time_limit)
@@ -310,7 +308,7 @@ def branch_and_bound(
                 else f"time limit {time_limit:g} s reached"
             )
             break
-        stack.extend(_children(net, node, budget, target, stats, verify))
+        stack.extend(_children(net, node, budget, target, stats))
     open_bound = max((n.p_bound for n in stack), default=Fraction(0))
     stats.seconds = time.perf_counter() - began
     best = target.best_probability()
@@ -323,7 +321,6 @@ def _children(
     budget: int,
     target: _Goal,
     stats: SearchStats,
-    verify: Callable[[Found], None] | None,
 ) -> list[_Node]:
     """Expand ``node``: record its arrival at B and return its unpruned children, the most
     promising last (the stack pops them first)."""
@@ -342,8 +339,6 @@ def _children(
             found = Found(p, node.k, node.L + float(d[i]), node.rows + (net.end,))
             stats.arrivals += 1
             if p and not target.prunes(p, found.corrections, found.length + LENGTH_TOL):
-                if verify is not None:
-                    verify(found)
                 target.offer(found)
     if node.k >= budget:
         return []
