@@ -38,12 +38,10 @@ def job(
     import uavplan
 
     times, result = [], None
-    for i in range(repeat):
+    for _ in range(repeat):
         inst = uavplan.load(name)
         began = time.perf_counter()
-        result = uavplan.solve(
-            inst, method, objective, problem=3, budget=budget, time_limit=limit
-        )
+        result = uavplan.solve(inst, method, objective, problem=3, budget=budget, time_limit=limit)
         times.append(time.perf_counter() - began)
         if times[-1] > 1.0:
             break
