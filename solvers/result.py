@@ -261,16 +261,23 @@ class Result:
         return "\n".join([head, *rows, tail])
 
     def _probability_rows(self) -> list[str]:
+        costs = any(p.lower_bound is not None for p in self.front)
+        extra = f"  {'Problem 1 (m)':>14}" if costs else ""
         rows = [
-            f"{'corrections':>11}  {'length (m)':>14}  {'probability':>11}  {'bound':>8}  "
-            f"{'status':<10}  {'proved by':<14}  path"
+            f"{'corrections':>11}  {'length (m)':>14}{extra}  {'probability':>11}  "
+            f"{'bound':>8}  {'status':<10}  {'proved by':<14}  path"
         ]
         for p in self.front:
             bound = "-" if p.probability_bound is None else f"{p.probability_bound:.6g}"
             proof = "+".join(self.proved_by(p)) or "-"
+            more = f"  {p.lower_bound:14.4f}" if costs and p.lower_bound is not None else ""
             rows.append(
-                f"{p.corrections:>11}  {p.length:14.4f}  {p.probability:11.6g}  {bound:>8}  "
-                f"{p.status.value:<10}  {proof:<14}  " + "-".join(map(str, p.path))
+                f"{p.corrections:>11}  {p.length:14.4f}{more}  {p.probability:11.6g}  "
+                f"{bound:>8}  {p.status.value:<10}  {proof:<14}  " + "-".join(map(str, p.path))
+            )
+        if costs:
+            rows.append(
+                "Problem 1 (m): the shortest path with as many corrections when all succeed"
             )
         rows.append(f"status {self.status.value}, runtime {self.runtime:.2f} s")
         return rows

@@ -7,6 +7,8 @@ The public API::
     result = uavplan.solve(inst, method="label", objective="pareto")
     print(result.summary())
     report = uavplan.check(inst, result.front[0].path)
+    p3 = uavplan.solve(inst, problem=3, objective="max-probability")   # unreliable corrections
+    uavplan.check(inst, p3.front[0].path, problem=3).probability      # exact, 0.64
     run = uavplan.run_heuristic(inst, "ga", seed=3)   # the paper's heuristics
     runs, exact = uavplan.compare(inst, seeds=10)      # ... measured against the exact front
 """
@@ -20,6 +22,8 @@ from .model import (
     InstanceError,
     Kind,
     Parameters,
+    Reliability,
+    Turning,
     bundled_names,
     check,
     generate,
@@ -40,8 +44,10 @@ __all__ = [
     "InstanceError",
     "Kind",
     "Parameters",
+    "Reliability",
     "Result",
     "Status",
+    "Turning",
     "bundled_names",
     "check",
     "compare",
