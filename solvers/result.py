@@ -277,7 +277,7 @@ class Result:
             )
         if costs:
             rows.append(
-                "Problem 1 (m): the shortest path with as many corrections when all succeed"
+                "Problem 1 (m): the shortest path with at most as many corrections when all succeed"
             )
         rows.append(f"status {self.status.value}, runtime {self.runtime:.2f} s")
         return rows
