@@ -83,7 +83,7 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
             pts[:, 1],
             pts[:, 2],
             lw=1.8,
-            label=f"{report.corrections} corr., {report.length / 1000:.3f} km",
+            label=f"{report.corrections} corr., {report.length / 1000:.3f} km{_chance(report)}",
         )
     ax.set_xlabel("x (km)")
     ax.set_ylabel("y (km)")
@@ -103,7 +103,7 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
         sub.set_xlabel("distance flown (km)")
         sub.set_ylabel("error (units)")
         sub.set_title(
-            f"{report.corrections} corrections, {report.length:.1f} m "
+            f"{report.corrections} corrections, {report.length:.1f} m{_chance(report)} "
             "(bars: limits at each arrival)",
             fontsize=9,
         )
@@ -114,3 +114,8 @@ def plot_paths(instance: Instance, reports: list[CheckReport], title: str, path:
             fig.savefig(tmp, dpi=110, format="png")
     finally:
         plt.close(fig)
+
+
+def _chance(report: CheckReport) -> str:
+    """Problem 3: the path's probability of reaching B, for labels."""
+    return "" if report.probability is None else f", p = {report.probability:.4g}"
