@@ -88,65 +88,49 @@ def main() -> None:
     parser.add_argument("--csv", help="also write the table to this CSV file")
     args = parser.parse_args()
     rows: list[dict[str, Any]] = []
+
+    def add(name: str, objective: str, method: str, out: dict, first: dict | None) -> None:
+        rows.append(
+            {
+                "instance": name,
+                "objective": objective,
+                "budget": out["budget"] if out["budget"] is not None else "-",
+                "method": method,
+                "status": out["status"],
+                "answer (k: probability @ m)": _text(out["points"]),
+                "points": len(out["points"]),
+                "nodes / labels": out["work"],
+                "runtime_s": out["runtime_s"],
+                "vs_first": out["runtime_s"] / first["runtime_s"] if first else float("nan"),
+                "agrees": _same(out["points"], first["points"]) if first else True,
+                "peak_mib": out["peak_mib"],
+            }
+        )
+        print(rows[-1], flush=True)
+
     for name in args.instances:
-        plan: list[tuple[str, list[str], int | None]] = [
-            ("prob1", ["label", "bnb"], None),
-            ("max-probability", ["bnb", "enumerate"], None),
-            ("tradeoff", ["bnb", "enumerate"] if args.enumerate_tradeoff else ["bnb"], None),
+        plan = [
+            ("prob1", ["label", "bnb"]),
+            ("max-probability", ["bnb", "enumerate"]),
+            ("tradeoff", ["bnb", "enumerate"] if args.enumerate_tradeoff else ["bnb"]),
         ]
-        certain_budget = None
-        for objective, methods, budget in plan:
-            first = None
+        outs: dict[tuple[str, str], dict[str, Any]] = {}
+        for objective, methods in plan:
             for method in methods:
                 out = in_fresh_process(
-                    job, name, objective, method, budget, args.repeat, args.time_limit
+                    job, name, objective, method, None, args.repeat, args.time_limit
                 )
-                if first is None:
-                    first = out
-                if objective == "prob1" and method == "label" and out["points"]:
-                    certain_budget = out["points"][0][0]
-                rows.append(
-                    {
-                        "instance": name,
-                        "objective": objective,
-                        "budget": out["budget"] if out["budget"] is not None else "-",
-                        "method": method,
-                        "status": out["status"],
-                        "answer (k: probability @ m)": _text(out["points"]),
-                        "points": len(out["points"]),
-                        "nodes / labels": out["work"],
-                        "runtime_s": out["runtime_s"],
-                        "vs_first": out["runtime_s"] / first["runtime_s"],
-                        "agrees": _same(out["points"], first["points"]),
-                        "peak_mib": out["peak_mib"],
-                    }
-                )
-                print(rows[-1], flush=True)
-        if args.per_budget and certain_budget is not None:
-            p1 = in_fresh_process(job, name, "max-probability", "bnb", None, 1, args.time_limit)
-            fewest = p1["budget"]
-            for budget in range(fewest + 1, certain_budget + 1):
+                outs[objective, method] = out
+                add(name, objective, method, out, outs[objective, methods[0]])
+        certain = outs["prob1", "label"]["points"]
+        if args.per_budget and certain:
+            fewest = outs["max-probability", "bnb"]["budget"]
+            for budget in range(fewest + 1, certain[0][0] + 1):
                 out = in_fresh_process(
                     job, name, "max-probability", "bnb", budget, args.repeat, args.time_limit
                 )
-                rows.append(
-                    {
-                        "instance": name,
-                        "objective": "max-probability",
-                        "budget": budget,
-                        "method": "bnb",
-                        "status": out["status"],
-                        "answer (k: probability @ m)": _text(out["points"]),
-                        "points": len(out["points"]),
-                        "nodes / labels": out["work"],
-                        "runtime_s": out["runtime_s"],
-                        "vs_first": float("nan"),
-                        "agrees": True,
-                        "peak_mib": out["peak_mib"],
-                    }
-                )
-                print(rows[-1], flush=True)
-        for e in first["problem1"] if first else []:
+                add(name, "max-probability", "bnb", out, None)
+        for e in outs["prob1", "label"]["problem1"]:
             print(
                 f"{name}: Problem 1 optimum with {e['corrections']} corrections "
                 f"({e['length']:.4f} m) reaches B with probability {e['probability']:.6g} "

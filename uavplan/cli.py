@@ -319,10 +319,7 @@ def _turning(args: argparse.Namespace, instance: Instance) -> Turning | None:
         "--heading-at-a": args.heading_at_a,
         "--turn-model": args.turn_model,
     }
-    if args.problem != 2:
-        for flag, value in given.items():
-            if value is not None:
-                raise UsageError(f"{flag}: only used with --problem 2")
+    if _only_with(2, args, given):
         return None
     radius = instance.params.turning_radius if args.radius is None else args.radius
     if not (math.isfinite(radius) and radius > 0):
@@ -341,13 +338,20 @@ def _turning(args: argparse.Namespace, instance: Instance) -> Turning | None:
     return Turning(radius, heading, args.turn_model or "geometric")  # type: ignore[arg-type]
 
 
+def _only_with(problem: int, args: argparse.Namespace, given: dict[str, Any]) -> bool:
+    """True if ``args`` is not for ``problem``, after rejecting any of its flags ``given``."""
+    if args.problem == problem:
+        return False
+    for flag, value in given.items():
+        if value is not None:
+            raise UsageError(f"{flag}: only used with --problem {problem}")
+    return True
+
+
 def _reliability(args: argparse.Namespace, instance: Instance) -> Reliability | None:
     """The Problem 3 settings from the command line (``None`` for Problems 1 and 2)."""
     given = {"--success": getattr(args, "success", None), "--cap": getattr(args, "cap", None)}
-    if args.problem != 3:
-        for flag, value in given.items():
-            if value is not None:
-                raise UsageError(f"{flag}: only used with --problem 3")
+    if _only_with(3, args, given):
         return None
     success = instance.params.success_probability if args.success is None else args.success
     cap = instance.params.failure_cap if args.cap is None else args.cap
