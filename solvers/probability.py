@@ -305,7 +305,7 @@ def branch_and_bound(
             reason = (
                 f"node limit {max_nodes} reached"
                 if stats.nodes > max_nodes
-                else f"time limit {time_limit:g} s reached"
+                else "time limit reached"
             )
             break
         stack.extend(_children(net, node, budget, target, stats))
@@ -452,7 +452,7 @@ def enumerate_budget(
             reason = (
                 f"path limit {max_paths} reached"
                 if stats.arrivals >= max_paths
-                else f"time limit {time_limit:g} s reached"
+                else "time limit reached"
             )
             break
         rows, L, v, h = stack.pop()
