@@ -395,3 +395,14 @@ def test_cli_budget_below_fewest_is_infeasible(tmp_path):
         cwd=tmp_path,
     )
     assert out.returncode == 1 and "fewest possible is 8" in out.stdout
+
+
+def test_a_time_limit_gives_feasible_points_and_their_bound(dataset2):
+    """Data set 2's trade-off front within 21 corrections takes minutes; stopped after 2 s
+    the answer is what was found, each point checked, none claimed optimal."""
+    res = solve(dataset2, "bnb", "tradeoff", problem=3, time_limit=2.0)
+    assert res.status is Status.TIME_LIMIT and "time limit" in res.reason
+    assert res.front and all(p.status is Status.FEASIBLE for p in res.front)
+    assert all(p.probability <= p.probability_bound <= 1.0 for p in res.front)
+    assert all(res.proved_by(p) == [] for p in res.front)
+    assert res.front[0].bound <= res.front[0].length  # the Problem 1 optimum at its budget
