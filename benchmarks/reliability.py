@@ -7,8 +7,9 @@ runtime against the objective's first method on the same instance and budget; ``
 says whether the answer (corrections, exact probability, length of every point) equals the
 first method's. Rows:
 
-* ``prob1``: the probability-1 front, by label-setting with a second residual and by the
-  branch and bound with probability floor 1 (no budget);
+* ``prob1``: the probability-1 front, by label-setting with a second residual, by the
+  branch and bound with probability floor 1 (no budget) and by the all-fail big-M MILP on
+  HiGHS (``--prob1-methods`` chooses);
 * ``max-probability``: at the Problem 1 minimum budget, by the branch and bound and by listing
   every path within the budget; then by the branch and bound alone at every budget up to the
   cheapest probability-1 budget (``--per-budget``);
@@ -17,6 +18,7 @@ first method's. Rows:
   asks for it; it stops at its path limit on these data sets).
 
     .venv/bin/python benchmarks/reliability.py [--instances dataset1 dataset2]
+        [--prob1-methods label bnb milp] [--objectives prob1 max-probability tradeoff]
         [--repeat 3] [--per-budget] [--time-limit 1800] [--csv FILE]
 """
 
@@ -84,6 +86,8 @@ def main() -> None:
         "--per-budget", action="store_true", help="max-probability at every budget up to certainty"
     )
     parser.add_argument("--enumerate-tradeoff", action="store_true")
+    parser.add_argument("--prob1-methods", nargs="+", default=["label", "bnb", "milp"])
+    parser.add_argument("--objectives", nargs="+", default=["prob1", "max-probability", "tradeoff"])
     parser.add_argument("--time-limit", type=float, default=1800.0, help="per run (s)")
     parser.add_argument("--csv", help="also write the table to this CSV file")
     args = parser.parse_args()
@@ -110,10 +114,11 @@ def main() -> None:
 
     for name in args.instances:
         plan = [
-            ("prob1", ["label", "bnb"]),
+            ("prob1", args.prob1_methods),
             ("max-probability", ["bnb", "enumerate"]),
             ("tradeoff", ["bnb", "enumerate"] if args.enumerate_tradeoff else ["bnb"]),
         ]
+        plan = [(objective, methods) for objective, methods in plan if objective in args.objectives]
         outs: dict[tuple[str, str], dict[str, Any]] = {}
         for objective, methods in plan:
             for method in methods:
@@ -122,15 +127,15 @@ def main() -> None:
                 )
                 outs[objective, method] = out
                 add(name, objective, method, out, outs[objective, methods[0]])
-        certain = outs["prob1", "label"]["points"]
-        if args.per_budget and certain:
+        certain = outs.get(("prob1", "label"), {}).get("points")
+        if args.per_budget and certain and ("max-probability", "bnb") in outs:
             fewest = outs["max-probability", "bnb"]["budget"]
             for budget in range(fewest + 1, certain[0][0] + 1):
                 out = in_fresh_process(
                     job, name, "max-probability", "bnb", budget, args.repeat, args.time_limit
                 )
                 add(name, "max-probability", "bnb", out, None)
-        for e in outs["prob1", "label"]["problem1"]:
+        for e in next(iter(outs.values()))["problem1"]:
             print(
                 f"{name}: Problem 1 optimum with {e['corrections']} corrections "
                 f"({e['length']:.4f} m) reaches B with probability {e['probability']:.6g} "

@@ -47,6 +47,25 @@ big-m: arrival errors
     solution has :math:`p, q` at least the true arrival errors, which therefore respect the
     limits. Conversely the true errors of a feasible path satisfy every row.
 
+big-m with a failure cap: Problem 3's all-fail flight
+    With ``failure_cap`` c (:func:`build_milp`), every correction at an unreliable point i
+    fails and leaves :math:`\min(e_i, c)` of the error e_i it corrects (:math:`p_i` at a
+    vertical i, :math:`q_i` at a horizontal one): the flight whose feasibility is certainty
+    in Problem 3 (:mod:`uavplan.model.reliability`). Per such i, a leftover
+    :math:`w_i \in [0, c]` and a binary :math:`z_i` with
+
+    * :math:`w_i \ge e_i - \bar e_i z_i` and :math:`w_i \ge c z_i` (:math:`\bar e_i` the
+      limit on :math:`e_i`), so that :math:`w_i \ge \min(e_i, c)` for the better choice of
+      :math:`z_i`, and any :math:`w_i` the rows allow is at least that;
+    * the reset row of each arc (i, j) leaving i becomes a carry row from :math:`w_i`:
+      :math:`p_j \ge w_i + \delta d_{ij} - (c + \delta d_{ij})(1 - x_{ij})` at a vertical
+      i (and with q at a horizontal one), void when :math:`x_{ij} = 0` since
+      :math:`w_i \le c`.
+
+    Exact for the same reason as big-m: the rows only bound errors from below, by at least
+    the all-fail flight's errors (induction, min being monotone), and the true errors with
+    :math:`w_i = \min(e_i, c)`, :math:`z_i = [e_i \ge c]` satisfy every row.
+
 arc-flow: one carried residual
     After the correction at a point one error is zero, so the state leaving a point is one
     number, the *residual* :math:`r_i`: the horizontal error left after a vertical correction,
@@ -343,8 +362,11 @@ def _flow(instance: Instance, rows: _Rows) -> None:
     rows.add(once_row[head[into]], ids[into], 1.0)
 
 
-def _big_m(instance: Instance, rows: _Rows) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
-    """The big-M error rows; return (columns, p_col, q_col, column upper bounds beyond arcs)."""
+def _big_m(
+    instance: Instance, rows: _Rows, cap: float | None = None
+) -> tuple[int, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The big-M error rows (with ``cap``, the all-fail flight's as well); return (columns,
+    p_col, q_col, column upper bounds beyond arcs, integrality beyond arcs)."""
     arcs, prm, kinds = instance.arcs, instance.params, instance.kinds
     n, m = instance.n, arcs.count
     tail, head = arcs.tails, arcs.heads
@@ -354,7 +376,18 @@ def _big_m(instance: Instance, rows: _Rows) -> tuple[int, np.ndarray, np.ndarray
     p_col[others] = m + np.arange(others.size)
     q_col[others] = m + others.size + np.arange(others.size)
     vlim, hlim = _limits(instance)
-    upper = np.concatenate([vlim[others], hlim[others]])
+    upper = [vlim[others], hlim[others]]
+    n_cols = m + 2 * others.size
+    # the all-fail flight: w_i >= min(arrival error i corrects, cap), with a binary z_i
+    failing = np.zeros(n, dtype=bool)
+    if cap is not None:
+        failing = instance.unreliable & ((kinds == Kind.VERTICAL) | (kinds == Kind.HORIZONTAL))
+    fail = np.flatnonzero(failing)
+    w_col = np.full(n, -1, dtype=np.int64)
+    w_col[fail] = n_cols + np.arange(fail.size)
+    z_col = n_cols + fail.size + np.arange(fail.size)
+    n_cols += 2 * fail.size
+    upper += [np.full(fail.size, 0.0 if cap is None else cap), np.ones(fail.size)]
     gd = prm.delta * arcs.lengths
     ids = np.arange(m)
     for col_of, carried, big in (
@@ -362,11 +395,28 @@ def _big_m(instance: Instance, rows: _Rows) -> tuple[int, np.ndarray, np.ndarray
         (q_col, Kind.VERTICAL, prm.alpha2),
     ):
         carry = kinds[tail] == carried
-        r = rows.block(m, np.where(carry, -big, 0.0), np.inf) + ids
+        leftover = ~carry & failing[tail]
+        c = 0.0 if cap is None else cap
+        r = rows.block(m, np.where(carry, -big, np.where(leftover, -c, 0.0)), np.inf) + ids
         rows.add(r, col_of[head], 1.0)
         rows.add(r[carry], col_of[tail[carry]], -1.0)
-        rows.add(r, ids, np.where(carry, -(big + gd), -gd))
-    return m + 2 * others.size, p_col, q_col, upper
+        rows.add(r[leftover], w_col[tail[leftover]], -1.0)
+        rows.add(r, ids, np.where(carry, -(big + gd), np.where(leftover, -(c + gd), -gd)))
+    if fail.size and cap is not None:
+        vertical = kinds[fail] == Kind.VERTICAL
+        own = np.where(vertical, p_col[fail], q_col[fail])
+        limit = np.where(vertical, prm.alpha1, prm.beta2)
+        r = rows.block(fail.size, 0.0, np.inf) + np.arange(fail.size)  # w - own + M z >= 0
+        rows.add(r, w_col[fail], 1.0)
+        rows.add(r, own, -1.0)
+        rows.add(r, z_col, limit)
+        r = rows.block(fail.size, 0.0, np.inf) + np.arange(fail.size)  # w - cap z >= 0
+        rows.add(r, w_col[fail], 1.0)
+        rows.add(r, z_col, -cap)
+    integral = np.concatenate(
+        [np.zeros(2 * others.size + fail.size, dtype=bool), np.ones(fail.size, dtype=bool)]
+    )
+    return n_cols, p_col, q_col, np.concatenate(upper), integral
 
 
 def _arc_flow(
@@ -426,7 +476,9 @@ def _arc_flow(
     return n_cols, y_col, kappa[y_arcs]
 
 
-def build_milp(instance: Instance, formulation: str = "big-m") -> MilpData:
+def build_milp(
+    instance: Instance, formulation: str = "big-m", failure_cap: float | None = None
+) -> MilpData:
     """Build the MILP of the module docstring over the candidate arcs of ``instance``.
 
     Parameters
@@ -435,24 +487,29 @@ def build_milp(instance: Instance, formulation: str = "big-m") -> MilpData:
         The instance.
     formulation
         ``"big-m"`` (the paper's model with arrival errors) or ``"arc-flow"`` (strengthened).
+    failure_cap
+        Model the all-fail flight of Problem 3 (big-m only; module docstring).
 
     Raises
     ------
     ValueError
-        For an unknown formulation.
+        For an unknown formulation, or a failure cap with arc-flow.
     """
     if formulation not in FORMULATIONS:
         raise ValueError(
             f"unknown formulation {formulation!r} (expected one of {', '.join(FORMULATIONS)})"
         )
+    if failure_cap is not None and formulation != "big-m":
+        raise ValueError("the all-fail flight (a failure cap) is modelled by big-m only")
     arcs = instance.arcs
     m = arcs.count
     rows = _Rows()
     _flow(instance, rows)
     arc_upper = np.ones(m)
     none = np.full(instance.n, -1, dtype=np.int64)
+    extra_integral = None
     if formulation == "big-m":
-        n_cols, p_col, q_col, extra_upper = _big_m(instance, rows)
+        n_cols, p_col, q_col, extra_upper, extra_integral = _big_m(instance, rows, failure_cap)
         y_col = np.full(m, -1, dtype=np.int64)
         eps_lower, len_lower = -np.inf, -np.inf
     else:
@@ -473,6 +530,8 @@ def build_milp(instance: Instance, formulation: str = "big-m") -> MilpData:
     corrections[not_end] = 1.0
     integrality = np.zeros(n_cols, dtype=bool)
     integrality[:m] = True
+    if extra_integral is not None:
+        integrality[m:] = extra_integral
     return MilpData(
         formulation=formulation,
         length=length,

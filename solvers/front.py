@@ -92,9 +92,9 @@ def solve(
     reliability, budget
         ``problem=3`` solves under unreliable corrections by
         :func:`~uavplan.solvers.problem3.solve_reliability`: ``objective`` is ``prob1``,
-        ``max-probability`` or ``tradeoff``, ``method`` ``label``, ``bnb``, ``enumerate`` or
-        ``certify`` (``"label"``, the default, means the objective's first method), and
-        ``budget`` the correction budget.
+        ``max-probability`` or ``tradeoff``, ``method`` ``label``, ``milp``, ``bnb``,
+        ``enumerate`` or ``certify`` (``"label"``, the default, means the objective's first
+        method), ``budget`` the correction budget, and ``backend`` that of prob1's MILP.
     """
     if problem == 3:
         return solve_reliability(
@@ -105,6 +105,7 @@ def solve(
             budget=budget,
             time_limit=time_limit,
             progress=progress,
+            backend=backend,
         )
     if budget is not None or reliability is not None:
         raise ValueError("budget and reliability are Problem 3 settings (problem=3)")

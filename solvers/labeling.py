@@ -107,8 +107,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ..model import CheckReport, Instance, Kind, Reliability, check
-from .result import CheckerRejected
+from ..model import Instance, Kind
+from .result import CheckerRejected, certain_report
 
 BOUND_TOL = 1e-6
 """Slack (m) in bound pruning, absorbing rounding differences between summation orders."""
@@ -619,12 +619,11 @@ def label_front(
     stats = LabelStats()
     known = _Known()
     for rows in upper_bounds:
-        report = _checked(instance, instance.ids_of(list(rows)), failure_cap)
-        if report is None or not report.feasible:
-            reason = "it is not certain" if report is None else report.violations[0]
+        report = certain_report(instance, instance.ids_of(list(rows)), failure_cap)
+        if not report.feasible:
             raise CheckerRejected(
-                f"a given incumbent {instance.ids_of(list(rows))} (an upper-bound path) is "
-                f"infeasible: {reason}"
+                f"a given incumbent {list(report.path)} (an upper-bound path) is infeasible: "
+                f"{report.violations[0]}"
             )
         known.add(report.corrections, report.length, list(rows))
     if prune and beam_width is not None:
@@ -674,18 +673,12 @@ def label_front(
             raise RuntimeError(f"more than {MAX_CRITICAL} critical points needed for elementarity")
 
 
-def _checked(instance: Instance, path: list[int], failure_cap: float | None) -> CheckReport | None:
-    """The checker's report on ``path``; with a failure cap, ``None`` unless the path reaches B
-    with probability 1 (by the monotonicity theorem of :mod:`uavplan.model.reliability`, iff
-    the all-fail flight arrives, for any success probability below 1)."""
-    if failure_cap is None:
-        return check(instance, path)
-    report = check(instance, path, problem=3, reliability=Reliability(0.5, failure_cap))
-    return report if report.exact_probability == 1 else None
-
-
 def beam_paths(
-    instance: Instance, width: int = BEAM_WIDTH, *, time_limit: float | None = None
+    instance: Instance,
+    width: int = BEAM_WIDTH,
+    *,
+    time_limit: float | None = None,
+    failure_cap: float | None = None,
 ) -> list[tuple[int, float, list[int]]]:
     """Return feasible paths found by a beam search: a fast heuristic, not exact.
 
@@ -693,6 +686,7 @@ def beam_paths(
     the corrections still needed (breadth-first bound to B), then by length plus the length
     bound to B. Returned are the elementary arrivals ``(corrections, length, rows)`` that are
     not dominated among themselves, sorted by corrections (empty if the beam finds none).
+    With ``failure_cap``, of the all-fail flight (paths certain to arrive).
     """
     if width < 1:
         raise ValueError(f"beam width must be at least 1, got {width}")
@@ -707,6 +701,7 @@ def beam_paths(
         beam=width,
         deadline=deadline,
         stats=LabelStats(),
+        cap=failure_cap,
     )
     return _pareto(known.points)
 

@@ -51,11 +51,19 @@ from typing import Any
 
 import numpy as np
 
-from ..model import CheckReport, Instance, check
+from ..model import CheckReport, Instance
 from ..model.formulation import build_milp, loosen, removable_by
 from .backends import MilpSolve, SolveRequest, make_backend
 from .labeling import beam_paths, label_front
-from .result import CheckerRejected, FrontPoint, Result, Status, certified_point, same_length
+from .result import (
+    CheckerRejected,
+    FrontPoint,
+    Result,
+    Status,
+    certain_report,
+    certified_point,
+    same_length,
+)
 
 STARTS = ("none", "greedy", "label")
 WARM = ("cutoff", "hint", "off")
@@ -128,6 +136,10 @@ class MilpRun:
     solver_log
         Receives the solver's own progress lines (``None``: the solver stays silent, and runs
         without callbacks).
+    failure_cap
+        Solve Problem 3's all-fail flight instead (big-m; no label start, no MIP start):
+        every path kept must be certain to arrive
+        (:func:`~uavplan.solvers.result.certain_report`).
     """
 
     def __init__(
@@ -141,15 +153,19 @@ class MilpRun:
         say: Callable[[str], None],
         solver_log: Callable[[str], None] | None = None,
         incumbents: Sequence[Sequence[int]] = (),
+        failure_cap: float | None = None,
     ) -> None:
+        if failure_cap is not None and (start == "label" or warm == "hint"):
+            raise ValueError("the all-fail MILP takes no label start and no MIP start")
         if start not in STARTS:
             raise ValueError(f"unknown start {start!r} (expected one of {', '.join(STARTS)})")
         if warm not in WARM:
             raise ValueError(f"unknown warm mode {warm!r} (expected one of {', '.join(WARM)})")
         self.instance, self.warm, self.deadline, self.say = instance, warm, deadline, say
         self.backend_name, self.formulation = backend, formulation
+        self.failure_cap = failure_cap
         began = time.perf_counter()
-        self.data = build_milp(instance, formulation)
+        self.data = build_milp(instance, formulation, failure_cap)
         self.backend = make_backend(backend, instance, self.data, solver_log)
         self.bounds = self.data.arc_bounds(instance)
         self.build_seconds = time.perf_counter() - began
@@ -157,8 +173,14 @@ class MilpRun:
         self.solves: list[dict[str, Any]] = []
         began = time.perf_counter()
         if start == "greedy":
-            for _, _, rows in beam_paths(instance, 1):
-                self.add(instance.ids_of(rows), "the greedy")
+            # width 1; the all-fail flight widens it until it finds a path (width 1 finds none
+            # on the data sets)
+            for width in (1,) if failure_cap is None else (1, 4, 16, 64):
+                found = beam_paths(instance, width, failure_cap=failure_cap)
+                for _, _, rows in found:
+                    self.add(instance.ids_of(rows), "the greedy")
+                if found:
+                    break
         elif start == "label":
             for _, _, rows in label_front(instance).points:
                 self.add(instance.ids_of(rows), "label-setting")
@@ -174,7 +196,7 @@ class MilpRun:
         CheckerRejected
             If the checker rejects the path: ``source`` has a bug.
         """
-        report = check(self.instance, path)
+        report = certain_report(self.instance, path, self.failure_cap)
         if not report.feasible:
             raise CheckerRejected(
                 f"{source} returned path {path} that the checker rejects: {report.first_violation}"
@@ -329,17 +351,30 @@ def milp_front(
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,
     incumbents: Sequence[Sequence[int]] = (),
+    failure_cap: float | None = None,
 ) -> Result:
     """Solve Problem 1 by MILP and return the front (see the module docstring).
 
     ``objective`` is ``"pareto"``, ``"min-corrections"``, ``"min-length"`` or ``"weighted"``
     (with ``preference`` α in (0, 1)); ``incumbents`` are feasible paths (point numbers) known
-    in advance, used like ``start``'s.
+    in advance, used like ``start``'s. With ``failure_cap`` the front is that of Problem 3's
+    probability-1 paths (the all-fail flight; see :class:`MilpRun`).
     """
     began = time.perf_counter()
     deadline = math.inf if time_limit is None else began + time_limit
     say = progress or (lambda _msg: None)
-    run = MilpRun(instance, backend, formulation, start, warm, deadline, say, progress, incumbents)
+    run = MilpRun(
+        instance,
+        backend,
+        formulation,
+        start,
+        warm,
+        deadline,
+        say,
+        progress,
+        incumbents,
+        failure_cap,
+    )
     chain = float(instance.arcs.distance_to_end[instance.start])
     method = "milp"
 

@@ -6,7 +6,9 @@ Objectives
     these are exactly the paths feasible when every unreliable correction fails, leaving
     ``min(error, cap)``: a deterministic flight, solved by label-setting with a second
     residual (``method="label"``, :func:`uavplan.solvers.labeling.label_front` with
-    ``failure_cap``) or by the branch and bound with probability floor 1 (``"bnb"``).
+    ``failure_cap``), by the branch and bound with probability floor 1 (``"bnb"``), or by the
+    big-M MILP of that flight on HiGHS, with one binary per unreliable point for the cap
+    (``"milp"``, :func:`uavplan.solvers.milp.milp_front` with ``failure_cap``).
 
     ``max-probability``: for a budget K (default: the fewest corrections of any path), the
     largest probability of reaching B over paths with at most K corrections, then the fewest
@@ -18,8 +20,9 @@ Objectives
     with at most K corrections; by default K is the cheapest probability-1 budget, so the
     front runs from the fewest possible corrections to certainty. Same two methods.
 
-    ``certify`` runs both methods of the objective; every point must agree (corrections,
-    exact probability, length), else :class:`~uavplan.solvers.result.CertificationError`.
+    ``certify`` runs two methods of the objective (label and bnb for prob1, bnb and enumerate
+    for the others); every point must agree (corrections, exact probability, length), else
+    :class:`~uavplan.solvers.result.CertificationError`.
 
 Always reported
     ``stats["problem1_optima"]``: each point of the exact Problem 1 front with the exact
@@ -41,6 +44,7 @@ from typing import Any
 from ..model import Instance, Reliability, reachability_issue
 from ..model.reliability import default_reliability
 from .labeling import label_front
+from .milp import milp_front
 from .probability import MAX_NODES, Found, SearchResult, branch_and_bound, enumerate_budget
 from .result import (
     CertificationError,
@@ -54,10 +58,11 @@ from .result import (
 OBJECTIVES = ("prob1", "max-probability", "tradeoff")
 METHODS = ("label", "bnb", "enumerate", "certify")
 ROUTES = {
-    "prob1": ("label", "bnb"),
+    "prob1": ("label", "bnb", "milp"),
     "max-probability": ("bnb", "enumerate"),
     "tradeoff": ("bnb", "enumerate"),
 }
+"""The methods of each objective; the first is the default, the first two are certify's."""
 
 
 def default_method(objective: str) -> str:
@@ -75,6 +80,7 @@ def solve_reliability(
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,
     max_nodes: int = MAX_NODES,
+    backend: str = "highs",
 ) -> Result:
     """Solve Problem 3 exactly (module docstring).
 
@@ -87,8 +93,8 @@ def solve_reliability(
     objective
         ``"prob1"``, ``"max-probability"`` or ``"tradeoff"``.
     method
-        ``"label"`` or ``"bnb"`` for prob1, ``"bnb"`` or ``"enumerate"`` for the others, or
-        ``"certify"`` (both); ``None`` is the first of these.
+        ``"label"``, ``"bnb"`` or ``"milp"`` for prob1, ``"bnb"`` or ``"enumerate"`` for the
+        others, or ``"certify"`` (the first two); ``None`` is the first of these.
     budget
         The correction budget K of max-probability (default: the fewest corrections) and
         tradeoff (default: the cheapest probability-1 budget); for prob1 it caps the
@@ -98,6 +104,8 @@ def solve_reliability(
         points and a valid probability bound.
     max_nodes
         Node limit of each branch and bound.
+    backend
+        MILP backend of the prob1 ``milp`` method (big-M formulation).
 
     Raises
     ------
@@ -109,12 +117,12 @@ def solve_reliability(
     if objective not in OBJECTIVES:
         raise ValueError(f"unknown objective {objective!r} for Problem 3 ({', '.join(OBJECTIVES)})")
     method = default_method(objective) if method is None else method
-    routes = ROUTES[objective]
-    if method not in (*routes, "certify"):
+    if method not in (*ROUTES[objective], "certify"):
         raise ValueError(
             f"method {method!r} does not solve the {objective} objective "
-            f"(use {', '.join(routes)} or certify)"
+            f"(use {', '.join(ROUTES[objective])} or certify)"
         )
+    routes = ROUTES[objective][:2]  # what certify runs
     if budget is not None and budget < 0:
         raise ValueError(f"the budget must be a number of corrections >= 0, got {budget}")
     reliability = default_reliability(instance) if reliability is None else reliability
@@ -177,6 +185,7 @@ def solve_reliability(
             left,
             say,
             max_nodes,
+            backend,
             p1_bound,
             stats,
             result,
@@ -313,24 +322,50 @@ def _prob1(
     left: Callable[[], float | None],
     say: Callable[[str], None],
     max_nodes: int,
+    backend: str,
     p1_bound: Callable[[int], float],
     stats: dict[str, Any],
     result: Callable[..., Result],
 ) -> Result:
-    """The probability-1 front by label-setting and/or the branch and bound (floor 1)."""
+    """The probability-1 front by label-setting, the all-fail MILP or the branch and bound."""
+    cap = reliability.cap if reliability.can_fail else None
     fronts: dict[str, list[FrontPoint]] = {}
     complete: dict[str, bool] = {}
     reasons: dict[str, str] = {}
     for name in routes if method == "certify" else (method,):
         say(f"{name}: probability-1 front ...")
         if name == "label":
-            cap = reliability.cap if reliability.can_fail else None
             raw = label_front(instance, failure_cap=cap, max_corrections=budget, time_limit=left())
             points = [(Fraction(1), k, L, rows) for k, L, rows in raw.points]
             complete[name] = raw.complete
             stats[name] = {"labels": raw.stats.labels, "rounds": raw.stats.rounds}
             if not raw.complete:
                 reasons[name] = "time limit reached"
+        elif name == "milp":
+            milp = milp_front(
+                instance,
+                "pareto",
+                backend=backend,
+                formulation="big-m",
+                start="greedy",
+                warm="cutoff",
+                time_limit=left(),
+                progress=say,
+                failure_cap=cap,
+            )
+            cut = [p for p in milp.front if budget is None or p.corrections <= budget]
+            points = [
+                (Fraction(1), p.corrections, p.length, [instance.row_of(i) for i in p.path])
+                for p in cut
+            ]
+            complete[name] = milp.status in (Status.OPTIMAL, Status.INFEASIBLE)
+            stats[name] = {
+                "backend": backend,
+                "solves": len(milp.stats.get("solves", [])),
+                "seconds": milp.runtime,
+            }
+            if not complete[name]:
+                reasons[name] = milp.reason or "time limit reached"
         else:
             run = branch_and_bound(
                 instance,

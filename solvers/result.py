@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from enum import Enum
@@ -100,6 +101,25 @@ class FrontPoint:
             out["probability_fraction"] = str(self.report.exact_probability)
             out["probability_bound"] = self.probability_bound
         return out
+
+
+def certain_report(instance: Instance, path: list[int], failure_cap: float | None) -> CheckReport:
+    """The checker's report on ``path``, feasible only if it is certain to arrive.
+
+    Without a failure cap this is the Problem 1 check. With one, the path must reach B with
+    probability 1 when failed corrections leave ``min(error, failure_cap)``: by the
+    monotonicity theorem of :mod:`uavplan.model.reliability`, iff the all-fail flight
+    arrives, for any success probability below 1 (0.5 here).
+    """
+    if failure_cap is None:
+        return check(instance, path)
+    report = check(instance, path, problem=3, reliability=Reliability(0.5, failure_cap))
+    if report.exact_probability == 1:
+        return report
+    lost = next((leg for leg in report.legs if leg.lost), None)
+    where = f"mass is lost on arrival at {lost.target}" if lost else "it breaks a limit"
+    reason = report.first_violation or f"it is not certain to arrive: {where}"
+    return dataclasses.replace(report, feasible=False, violations=(reason,))
 
 
 def certified_point(

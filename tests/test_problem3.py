@@ -88,12 +88,12 @@ def assert_same(got, expected):
 
 @pytest.mark.parametrize("family, seed", CASES)
 def test_probability_one_front_equals_brute_force(family, seed):
-    """Both methods give the (corrections, length) front of the paths of probability 1 that
-    brute force finds, or both say there is none."""
+    """All three methods give the (corrections, length) front of the paths of probability 1
+    that brute force finds, or all say there is none."""
     inst, rel = case(family, seed)
     values = every_path(inst, rel)
     expected = pareto_kl([(k, L) for p, k, L in values if p == 1])
-    for method in ("label", "bnb"):
+    for method in ("label", "milp", "bnb"):
         res = solve(inst, method, "prob1", problem=3, reliability=rel)
         got = [(p.corrections, p.length) for p in res.front]
         assert [k for k, _ in got] == [k for k, _ in expected], method
@@ -174,7 +174,7 @@ def test_success_one_is_problem_1():
     front is the Problem 1 front."""
     inst = small(2)
     p1 = solve(inst, "label")
-    for method in ("label", "bnb"):
+    for method in ("label", "milp", "bnb"):
         res = solve(inst, method, "prob1", problem=3, reliability=Reliability(1.0, 5.0))
         assert [(p.corrections, p.length) for p in res.front] == [
             (p.corrections, p.length) for p in p1.front
@@ -366,10 +366,13 @@ def test_cli_check_problem3_with_simulation(tmp_path):
         (["solve", "--problem", "3", "--cap", "-1"], "--cap: must be an error >= 0"),
         (["solve", "--budget", "9"], "--budget: only used with --problem 3"),
         (["solve", "--success", "0.5"], "--success: only used with --problem 3"),
-        (["solve", "--problem", "3", "--method", "milp"], "--method milp: the prob1 objective"),
+        (
+            ["solve", "--problem", "3", "--objective", "tradeoff", "--method", "milp"],
+            "--method milp: the tradeoff objective",
+        ),
         (["solve", "--problem", "3", "--objective", "pareto"], "Problem 3 takes"),
         (["solve", "--problem", "3", "--method", "ga"], "the heuristics solve Problems 1"),
-        (["solve", "--problem", "3", "--backend", "highs"], "--backend: not used by Problem 3"),
+        (["solve", "--problem", "3", "--backend", "highs"], "--backend: Problem 3 uses a MILP"),
         (["solve", "--objective", "tradeoff"], "only used with --problem 3"),
         (["check", "--path", "0,612", "--simulate", "10"], "--simulate: only used with"),
         (["check", "--problem", "3", "--path", "0,612", "--seed", "1"], "--seed: only used"),
@@ -406,3 +409,27 @@ def test_a_time_limit_gives_feasible_points_and_their_bound(dataset2):
     assert all(p.probability <= p.probability_bound <= 1.0 for p in res.front)
     assert all(res.proved_by(p) == [] for p in res.front)
     assert res.front[0].bound <= res.front[0].length  # the Problem 1 optimum at its budget
+
+
+@pytest.mark.slow
+def test_dataset2_probability_one_front_by_the_all_fail_milp(dataset2):
+    """The big-M MILP of the all-fail flight on HiGHS (about 13 s) gives label-setting's 21
+    corrections and 161650.410 m."""
+    res = solve(dataset2, "milp", "prob1", problem=3)
+    assert res.status is Status.OPTIMAL and res.proved_by(res.front[0]) == ["milp"]
+    got = [(p.corrections, p.length) for p in res.front]
+    assert [k for k, _ in got] == [21] and same_length(got[0][1], D2_CERTAIN[0][1])
+    assert res.stats["milp"]["solves"] >= 2
+
+
+@pytest.mark.parametrize("backend", ["ortools-scip", "ortools-cpsat", "cvxpy"])
+def test_the_all_fail_milp_on_every_backend(backend):
+    """The other backends solve the all-fail MILP to label-setting's front."""
+    inst, rel = case("loose", 2)
+    label = solve(inst, "label", "prob1", problem=3, reliability=rel)
+    milp = solve(inst, "milp", "prob1", problem=3, reliability=rel, backend=backend)
+    assert milp.stats["milp"]["backend"] == backend
+    assert [(p.corrections, round(p.length, 6)) for p in milp.front] == [
+        (p.corrections, round(p.length, 6)) for p in label.front
+    ]
+    assert label.front

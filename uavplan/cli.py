@@ -148,10 +148,10 @@ def build_parser() -> argparse.ArgumentParser:
         choices=(*dict.fromkeys((*METHODS, *PROBABILITY_METHODS)), *HEURISTICS),
         help="label: label-setting (Problem 2: label enumeration); milp: the MILP on "
         "--backend (Problem 2: no-good enumeration); certify: both, which must agree; "
-        "Problem 3: label or bnb (prob1), bnb or enumerate (max-probability, tradeoff), or "
-        "certify; ga / ga-traditional: the improved adaptive / traditional GA; astar / "
-        "astar-basic: the improved sparse / basic A* (default: label; Problem 3: the "
-        "objective's first method)",
+        "Problem 3: label, bnb or milp (prob1), bnb or enumerate (max-probability, "
+        "tradeoff), or certify (the first two); ga / ga-traditional: the improved adaptive "
+        "/ traditional GA; astar / astar-basic: the improved sparse / basic A* (default: "
+        "label; Problem 3: the objective's first method)",
     )
     s.add_argument(
         "--objective",
@@ -459,8 +459,9 @@ def _problem3_usage(args: argparse.Namespace) -> None:
         )
     if args.budget is not None and args.budget < 0:
         raise UsageError("--budget: must be a number of corrections >= 0")
+    if args.backend is not None and not (objective == "prob1" and args.method == "milp"):
+        raise UsageError("--backend: Problem 3 uses a MILP only for prob1 by --method milp")
     for flag, value in (
-        ("--backend", args.backend),
         ("--formulation", args.formulation),
         ("--start", args.start),
         ("--warm", args.warm),
@@ -594,6 +595,7 @@ def _solve_problem3(args: argparse.Namespace) -> int:
         problem=3,
         reliability=reliability,
         budget=args.budget,
+        backend=args.backend or "highs",
     )
     if args.plot and result.front:
         from .plotting import plot_paths

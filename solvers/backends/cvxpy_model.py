@@ -2,9 +2,10 @@ r"""The MILP in cvxpy, solved with HiGHS through cvxpy (backend ``cvxpy``).
 
 With ``--formulation big-m`` this backend builds :func:`eq13`, the *teaching formulation*: the
 model written out constraint by constraint in the paper's symbols, to be read next to its
-Eq. 13. With ``--formulation arc-flow`` it states the matrix model of
-:mod:`uavplan.model.formulation` in cvxpy (``A_x @ eta + A_z @ z``). Both are checked against
-the matrix model on HiGHS in ``tests/test_backends.py``.
+Eq. 13. With ``--formulation arc-flow``, and for Problem 3's all-fail MILP (whose binaries
+beyond the arcs Eq. 13 does not have), it states the matrix model of
+:mod:`uavplan.model.formulation` in cvxpy (``A_x @ eta + A_z @ z``, with those binaries).
+Both are checked against the matrix model on HiGHS in ``tests/test_backends.py``.
 
 Symbols (the paper's, as this package reads them)
     :math:`\eta_{ij} \in \{0, 1\}` -- leg i → j is flown (one per candidate arc);
@@ -148,15 +149,21 @@ class MatrixModel(_Parameters):
     """The matrix model ``data`` stated in cvxpy, with the same per-solve parameters."""
 
     def __init__(self, data: MilpData) -> None:
-        m, n_cols = data.n_arcs, data.shape[1]
+        m = data.n_arcs
         self.eta = cp.Variable(m, boolean=True, name="eta")
-        self.z = cp.Variable(n_cols - m, name="z")
+        # the columns beyond the arcs: continuous z, and the binaries y of the all-fail MILP
+        self.z_cols = m + np.flatnonzero(~data.integrality[m:])
+        self.y_cols = m + np.flatnonzero(data.integrality[m:])
+        self.z = cp.Variable(self.z_cols.size, name="z")
+        self.y = cp.Variable(self.y_cols.size, boolean=True, name="y") if self.y_cols.size else None
         _Parameters.__init__(self, m)
         A = data.matrix.tocsr()
         fixed = np.setdiff1d(np.arange(A.shape[0]), [data.eps_row, data.length_row])
-        Ax, Az = A[fixed][:, :m], A[fixed][:, m:]
+        Ax, Az = A[fixed][:, :m], A[fixed][:, self.z_cols]
         lo, hi = data.row_lower[fixed], data.row_upper[fixed]
         expr = Ax @ self.eta + Az @ self.z
+        if self.y is not None:
+            expr = expr + A[fixed][:, self.y_cols] @ self.y
         length = data.length[:m] @ self.eta
         corrections = data.corrections[:m] @ self.eta
         self.objective = self.w_L * length + self.w_K * corrections
@@ -167,8 +174,8 @@ class MatrixModel(_Parameters):
             expr[eq] == lo[eq],
             expr[ge] >= lo[ge],
             expr[le] <= hi[le],
-            self.z >= data.col_lower[m:],
-            self.z <= data.col_upper[m:],
+            self.z >= data.col_lower[self.z_cols],
+            self.z <= data.col_upper[self.z_cols],
             self.eta <= self.u,
             self.eta <= data.col_upper[:m],
             corrections <= self.eps,
@@ -185,7 +192,12 @@ class MatrixModel(_Parameters):
 
     def columns(self, data: MilpData) -> np.ndarray:
         """The solution as a column vector of ``data``."""
-        return np.concatenate([self.eta.value, self.z.value])
+        x = np.zeros(data.shape[1])
+        x[: data.n_arcs] = self.eta.value
+        x[self.z_cols] = self.z.value
+        if self.y is not None:
+            x[self.y_cols] = self.y.value
+        return x
 
 
 class CvxpyBackend(Backend):
@@ -198,9 +210,8 @@ class CvxpyBackend(Backend):
         self, instance: Instance, data: MilpData, progress: Progress | None = None
     ) -> None:
         super().__init__(instance, data, progress)
-        self.model: Eq13 | MatrixModel = (
-            Eq13(instance) if data.formulation == "big-m" else MatrixModel(data)
-        )
+        teaching = data.formulation == "big-m" and not data.integrality[data.n_arcs :].any()
+        self.model: Eq13 | MatrixModel = Eq13(instance) if teaching else MatrixModel(data)
 
     def solve(self, request: SolveRequest) -> MilpSolve:
         """Solve under ``request`` (see :class:`~uavplan.solvers.backends.base.SolveRequest`)."""
