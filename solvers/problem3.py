@@ -7,8 +7,9 @@ Objectives
     ``min(error, cap)``: a deterministic flight, solved by label-setting with a second
     residual (``method="label"``, :func:`uavplan.solvers.labeling.label_front` with
     ``failure_cap``), by the branch and bound with probability floor 1 (``"bnb"``), or by the
-    big-M MILP of that flight on HiGHS, with one binary per unreliable point for the cap
-    (``"milp"``, :func:`uavplan.solvers.milp.milp_front` with ``failure_cap``).
+    big-M MILP of that flight on any backend, with a leftover variable and a binary per
+    unreliable point for the cap (``"milp"``, :func:`uavplan.solvers.milp.milp_front` with
+    ``failure_cap``).
 
     ``max-probability``: for a budget K (default: the fewest corrections of any path), the
     largest probability of reaching B over paths with at most K corrections, then the fewest
@@ -56,7 +57,7 @@ from .result import (
 )
 
 OBJECTIVES = ("prob1", "max-probability", "tradeoff")
-METHODS = ("label", "bnb", "enumerate", "certify")
+METHODS = ("label", "bnb", "milp", "enumerate", "certify")
 ROUTES = {
     "prob1": ("label", "bnb", "milp"),
     "max-probability": ("bnb", "enumerate"),
