@@ -373,6 +373,7 @@ def test_cli_check_problem3_with_simulation(tmp_path):
         (["solve", "--problem", "3", "--objective", "pareto"], "Problem 3 takes"),
         (["solve", "--problem", "3", "--method", "ga"], "the heuristics solve Problems 1"),
         (["solve", "--problem", "3", "--backend", "highs"], "--backend: Problem 3 uses a MILP"),
+        (["solve", "--problem", "3", "--seed", "2"], "--seed: not used by Problem 3"),
         (["solve", "--objective", "tradeoff"], "only used with --problem 3"),
         (["check", "--path", "0,612", "--simulate", "10"], "--simulate: only used with"),
         (["check", "--problem", "3", "--path", "0,612", "--seed", "1"], "--seed: only used"),

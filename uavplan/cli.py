@@ -466,6 +466,10 @@ def _problem3_usage(args: argparse.Namespace) -> None:
         ("--start", args.start),
         ("--warm", args.warm),
         ("--preference", args.preference),
+        ("--seed", args.seed),
+        ("--generations", args.generations),
+        ("--population", args.population),
+        ("--weights", args.weights),
     ):
         if value is not None:
             raise UsageError(f"{flag}: not used by Problem 3's methods")
