@@ -95,6 +95,12 @@ class Reliability:
         """Whether a failure has positive probability (``success < 1``)."""
         return self.success < 1.0
 
+    @property
+    def failure_cap(self) -> float | None:
+        """The cap of the all-fail flight whose feasibility is certainty (monotonicity
+        theorem), or ``None`` when corrections never fail and certainty is Problem 1."""
+        return self.cap if self.can_fail else None
+
     def as_dict(self) -> dict[str, float]:
         """A JSON-ready mapping."""
         return {"success": self.success, "cap": self.cap}

@@ -204,9 +204,8 @@ class _Network:
         ):
             self.vlim[kinds == kind], self.hlim[kinds == kind] = a, b
         self.theta, self.delta, self.end = prm.theta, prm.delta, instance.end
-        self.chancy = instance.unreliable & (reliability.success < 1.0)
+        self.chancy = instance.unreliable & reliability.can_fail
         self.p = reliability.exact_success
-        self.p_float = reliability.success
         self.cap = reliability.cap
         self.C = CostToGo(instance, corrections=True)
         self.G = CostToGo(instance)

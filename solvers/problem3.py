@@ -196,7 +196,7 @@ def solve_reliability(
         goal = "lexicographic"
     else:
         if budget is None:
-            certain = _certain_label(instance, reliability)
+            certain = label_front(instance, failure_cap=reliability.failure_cap).points
             K = certain[0][0] if certain else p1[-1][0]
             stats["budget_rule"] = (
                 "the cheapest probability-1 budget"
@@ -306,14 +306,6 @@ def _problem1_entry(
     }
 
 
-def _certain_label(
-    instance: Instance, reliability: Reliability, time_limit: float | None = None
-) -> list[tuple[int, float, list[int]]]:
-    """The probability-1 front by label-setting (points ``(k, L, rows)``)."""
-    cap = reliability.cap if reliability.can_fail else None
-    return label_front(instance, failure_cap=cap, time_limit=time_limit).points
-
-
 def _prob1(
     instance: Instance,
     reliability: Reliability,
@@ -329,7 +321,7 @@ def _prob1(
     result: Callable[..., Result],
 ) -> Result:
     """The probability-1 front by label-setting, the all-fail MILP or the branch and bound."""
-    cap = reliability.cap if reliability.can_fail else None
+    cap = reliability.failure_cap
     fronts: dict[str, list[FrontPoint]] = {}
     complete: dict[str, bool] = {}
     reasons: dict[str, str] = {}
