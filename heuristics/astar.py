@@ -56,7 +56,6 @@ import math
 import time
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ..model import Instance, Turning
 from ..solvers.options import ASTAR_WEIGHTS
@@ -133,6 +132,8 @@ class _Search:
         self.ab = self.to_end[self.start]
         c_a = float(self.arcs.corrections_to_end[self.start])
         self.c_a = max(c_a, 1.0) if math.isfinite(c_a) else 1.0
+        from scipy.spatial import cKDTree  # on first use: the k-d tree's import is slow
+
         self.tree = cKDTree(self.coords) if improved else None
         self.node: dict[int, list] = {
             self.start: [0.0, 0.0, 0, 0.0, 0.0, -1, self.walk.start_heading]

@@ -12,7 +12,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ..model import Instance, Kind, Turning
 from .walk import ErrorWalk
@@ -73,6 +72,8 @@ class GaProblem:
         self.rect = np.flatnonzero(inside)
         self.in_rect: list[bool] = inside.tolist()
         self.along: list[float] = along.tolist()
+        from scipy.spatial import cKDTree  # on first use: the k-d tree's import is slow
+
         self.tree = cKDTree(instance.coords[self.rect]) if self.rect.size else None
         c_a = float(instance.arcs.corrections_to_end[instance.start])
         self.c_a = max(c_a, 1.0) if math.isfinite(c_a) else 1.0

@@ -19,13 +19,12 @@ from functools import cached_property
 from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import dijkstra, shortest_path
-from scipy.spatial import cKDTree
 
 from .kinds import Kind
 
 if TYPE_CHECKING:
+    import scipy.sparse as sp
+
     from .instance import Instance
 
 
@@ -67,6 +66,8 @@ class CandidateArcs:
         for kind in (Kind.VERTICAL, Kind.HORIZONTAL, Kind.END):
             cap[kinds == kind] = params.max_leg(kind)
         cap[kinds == Kind.START] = -1.0  # nothing flies into A
+        from scipy.spatial import cKDTree  # on first use: checking a path needs no arcs
+
         tree = cKDTree(coords)
         # The tree's own distances are only used to find pairs; lengths are recomputed below.
         slack = 1.0 + 1e-9
@@ -111,6 +112,8 @@ class CandidateArcs:
     @cached_property
     def matrix(self) -> sp.csr_matrix:
         """The arcs as a sparse matrix of leg lengths (explicit entries only)."""
+        import scipy.sparse as sp
+
         n = self.indptr.size - 1
         return sp.csr_matrix((self.lengths, self.heads, self.indptr), shape=(n, n))
 
@@ -121,6 +124,8 @@ class CandidateArcs:
         Errors are ignored, so this is a lower bound on the length still to fly from any row,
         never smaller than the straight distance to B.
         """
+        from scipy.sparse.csgraph import dijkstra
+
         dist = dijkstra(self.matrix.T.tocsr(), directed=True, indices=self.end)
         dist.setflags(write=False)
         return dist
@@ -131,6 +136,8 @@ class CandidateArcs:
 
         Errors are ignored, so this is a lower bound on the length flown before any row.
         """
+        from scipy.sparse.csgraph import dijkstra
+
         dist = dijkstra(self.matrix, directed=True, indices=self.start)
         dist.setflags(write=False)
         return dist
@@ -143,6 +150,8 @@ class CandidateArcs:
         that point (a breadth-first search from A, errors ignored); A has 0. For B this counts
         B as well, so it is one more than the fewest corrections of a path.
         """
+        from scipy.sparse.csgraph import shortest_path
+
         hops = shortest_path(self.matrix, directed=True, unweighted=True, indices=self.start)
         hops.setflags(write=False)
         return hops
@@ -155,6 +164,8 @@ class CandidateArcs:
         each of them is a correction, so this (a breadth-first search from B, errors ignored) is
         a lower bound on the corrections still to make after ``i``. B itself has 0.
         """
+        from scipy.sparse.csgraph import shortest_path
+
         hops = shortest_path(
             self.matrix.T.tocsr(), directed=True, unweighted=True, indices=self.end
         )

@@ -54,6 +54,16 @@ class Leg:
 
 
 _TURN_COLUMNS = ("chord", "arc", "straight", "turn_angle", "manoeuvre")
+
+
+def _cell(value: Any) -> str:
+    """One cell of :meth:`CheckReport.text_table`: a float to four decimals, NaN as pandas
+    writes it, anything else as ``str``."""
+    if isinstance(value, float):
+        return "NaN" if math.isnan(value) else f"{value:.4f}"
+    return str(value)
+
+
 _PROBABILITY_COLUMNS = ("unreliable", "arriving", "lost")
 
 
@@ -119,6 +129,20 @@ class CheckReport:
         import pandas as pd  # imported on first use: a plain solve needs none
 
         return pd.DataFrame([asdict(leg) for leg in self.legs], columns=self._columns())
+
+    def text_table(self) -> str:
+        """The per-leg table as text, laid out as ``table().to_string(index=False)`` with four
+        decimals, without importing pandas (a plain ``check`` needs none)."""
+        columns = self._columns()
+        rows = [asdict(leg) for leg in self.legs]
+        laid_out = []
+        for name in columns:
+            cells = [_cell(row[name]) for row in rows]
+            # pandas pads a number or flag column's header by one (room for a sign); not a text's
+            text = all(isinstance(row[name], str) for row in rows)
+            width = max([len(name) + (0 if text else 1), *map(len, cells)])
+            laid_out.append([c.rjust(width) for c in (name, *cells)])
+        return "\n".join(" ".join(line) for line in zip(*laid_out, strict=True))
 
     def _columns(self) -> list[str]:
         hidden: tuple[str, ...] = () if self.problem == 2 else _TURN_COLUMNS
@@ -213,7 +237,7 @@ class CheckReport:
         """A human-readable report: the table, the totals and the verdict."""
         lines = []
         if self.legs:
-            lines.append(self.table().to_string(index=False, float_format=lambda x: f"{x:.4f}"))
+            lines.append(self.text_table())
         verdict = "feasible" if self.feasible else f"INFEASIBLE: {self.first_violation}"
         if self.turning is not None:
             lines.append(f"Problem 2: {self.turning.describe()}")

@@ -4,14 +4,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
 
 from ..checker import check
 from ..instance import Instance
 from ..kinds import Kind
 from .rows import Label
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 CUTOFF_SLACK = (1e-9, 1e-6)
 """(relative, absolute m) slack added to a length cutoff, so that the incumbent itself stays."""

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import numpy as np
-import scipy.sparse as sp
 
 from ..instance import Instance
 from ..kinds import Kind
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
 
 
 class Label(NamedTuple):
@@ -79,6 +81,8 @@ class Rows:
 
     def matrix(self, n_cols: int) -> sp.csr_matrix:
         """The rows as a CSR matrix (duplicate entries summed)."""
+        import scipy.sparse as sp
+
         return sp.csr_matrix(
             (np.concatenate(self.v), (np.concatenate(self.i), np.concatenate(self.j))),
             shape=(self.count, n_cols),

@@ -178,3 +178,27 @@ def test_waypoints_lay_out_the_path_point_by_point(problem, extra):
 def test_waypoints_are_empty_without_coordinates():
     """A report of a path that names no existing point has no waypoints."""
     assert report().waypoint_records() == [] and report().waypoints().empty
+
+
+def _pandas_layout(report_: CheckReport) -> str:
+    return report_.table().to_string(index=False, float_format=lambda x: f"{x:.4f}")
+
+
+@pytest.mark.parametrize("problem", [1, 2, 3])
+def test_the_text_table_is_pandas_layout_without_pandas(problem):
+    assert report(problem).text_table() == _pandas_layout(report(problem))
+
+
+@pytest.mark.parametrize("problem", [1, 2, 3])
+@pytest.mark.parametrize("seed", range(4))
+def test_the_text_table_is_pandas_layout_on_checked_paths(problem, seed):
+    import random
+
+    import uavplan
+
+    inst = uavplan.load("dataset2")
+    rng = random.Random(seed)
+    for _ in range(25):
+        path = [inst.start, *rng.sample(range(1, inst.n - 1), rng.randint(1, 10)), inst.end]
+        checked = uavplan.check(inst, path, problem=problem)
+        assert checked.text_table() == _pandas_layout(checked)

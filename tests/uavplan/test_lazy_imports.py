@@ -25,6 +25,18 @@ def test_importing_the_package_and_its_command_line_loads_no_heavy_library():
     assert _loaded("import uavplan, uavplan.cli") == set()
 
 
+def test_checking_a_path_from_the_command_line_loads_neither_pandas_nor_scipy():
+    path = "0,503,294,91,607,540,250,340,277,612"
+    argv = ["check", "dataset1", "--path", path]
+    code = f"import uavplan.cli\nassert uavplan.cli.main({argv!r}) == 0"
+    probe = f"{code}\nimport json, sys\nprint(json.dumps(sorted(sys.modules)))"
+    out = subprocess.run(
+        [sys.executable, "-c", probe], check=True, capture_output=True, text=True
+    ).stdout
+    loaded = {m.split(".")[0] for m in json.loads(out.splitlines()[-1])}
+    assert loaded & {*LAZY, "scipy"} == set()
+
+
 def test_a_label_solve_from_the_command_line_loads_no_heavy_library():
     code = "import uavplan.cli\nassert uavplan.cli.main(['solve', 'dataset1', '--quiet']) == 0"
     assert _loaded(code) == set()
