@@ -2,9 +2,12 @@
 
 Each command runs ``--repeat`` times as a new process (the ``uavplan`` console script beside
 this interpreter, or ``python -m uavplan`` without one); the table gives the best and the median
-wall time. Then ``python -X importtime -c "import uavplan.cli"`` runs as many times, and the
-table gives the best cumulative import time of the heaviest modules, or "not imported" for those
-the command line leaves to first use:
+wall time. The baseline is the same command with the libraries the command line once imported
+at start-up imported first (:data:`EAGER`: pandas, highspy, scipy's k-d tree and shortest
+paths), measured in the same run, and ``eager / lazy`` is the ratio of the best times. Then
+``python -X importtime -c "import uavplan.cli"`` runs as many times, and the table gives the
+best cumulative import time of the heaviest modules, or "not imported" for those the command
+line leaves to first use:
 
     .venv/bin/python benchmarks/startup.py [--repeat 5] [--csv FILE]
 """
@@ -49,6 +52,16 @@ MODULES = (
 """The modules whose import the table shows (cumulative: with everything they import)."""
 
 
+EAGER = ("pandas", "highspy", "scipy.spatial", "scipy.sparse.csgraph")
+"""What ``import uavplan`` loaded before each waited for first use: the baseline's imports."""
+
+
+def _eager(argv: list[str]) -> list[str]:
+    """The command ``argv`` with :data:`EAGER` imported first."""
+    code = f"import sys, {', '.join(EAGER)}\nfrom uavplan.cli import main\nsys.exit(main({argv!r}))"
+    return [sys.executable, "-c", code]
+
+
 def _uavplan() -> list[str]:
     script = Path(sys.executable).with_name("uavplan")
     return [str(script)] if script.exists() else [sys.executable, "-m", "uavplan"]
@@ -89,17 +102,22 @@ def main() -> None:
     parser.add_argument("--csv", help="also write the table to this CSV file")
     args = parser.parse_args()
     uavplan = _uavplan()
-    runs = {label: uavplan + argv for label, argv in COMMANDS.items()}
-    runs['python -c "import uavplan"'] = [sys.executable, "-c", "import uavplan"]
+    runs = {label: (uavplan + argv, _eager(argv)) for label, argv in COMMANDS.items()}
+    runs['python -c "import uavplan"'] = (
+        [sys.executable, "-c", "import uavplan"],
+        [sys.executable, "-c", f"import {', '.join(EAGER)}, uavplan"],
+    )
     rows = []
-    for label, argv in runs.items():
-        times = _wall(argv, args.repeat)
+    for label, (argv, eager) in runs.items():
+        times, baseline = _wall(argv, args.repeat), _wall(eager, args.repeat)
         rows.append(
             {
                 "measured": label,
                 "what": "whole process",
                 "best_s": min(times),
                 "median_s": statistics.median(times),
+                "eager_best_s": min(baseline),
+                "eager / lazy": min(baseline) / min(times),
             }
         )
     imported = _import_times(args.repeat)
