@@ -1,14 +1,17 @@
 r"""Problem 3 by searching outcome distributions: the branch and bound, and the budget listing.
 
 Objectives
-    ``prob1`` (``bnb`` only): the front of the paths certain to arrive, by the branch and bound
-    with probability floor 1 -- a third exact method beside :mod:`uavplan.solvers.certain_front`.
+    ``prob1`` (``outcome-label`` and ``bnb``): the front of the paths certain to arrive, with
+    probability floor 1 -- exact methods beside :mod:`uavplan.solvers.certain_front`;
+    ``outcome-label`` is the one ``certify`` runs with it.
 
     ``max-probability``: for a budget K (default: the fewest corrections of any path), the
     largest probability of reaching B over paths with at most K corrections, then the fewest
-    corrections, then the shortest length: one entry. By the branch and bound over outcome
-    distributions (``bnb``, :mod:`uavplan.solvers.outcome_search`) or by listing every path
-    within the budget (``enumerate``, :mod:`uavplan.solvers.budget_listing`, small budgets).
+    corrections, then the shortest length: one entry. By label-setting over outcome
+    distributions (``outcome-label``, :mod:`uavplan.solvers.outcome_labels`), by the branch
+    and bound over them (``bnb``, :mod:`uavplan.solvers.outcome_search`) or by listing every
+    path within the budget (``enumerate``, :mod:`uavplan.solvers.budget_listing`, small
+    budgets).
 
     ``tradeoff``: every non-dominated (probability, corrections, length) value over the paths
     with at most K corrections; by default K is the cheapest probability-1 budget, so the
@@ -23,6 +26,7 @@ from typing import Any
 from ..model import Instance
 from .budget_listing import enumerate_budget
 from .certain_front import certain_reason
+from .outcome_labels import outcome_labels
 from .outcome_search import branch_and_bound
 from .probability_goal import SearchResult
 from .probability_result import Answer
@@ -32,7 +36,8 @@ from .task import Task
 
 
 def run(instance: Instance, task: Task) -> Result:
-    """``bnb`` or ``enumerate`` as a method of :func:`uavplan.solve` (Problem 3)."""
+    """``outcome-label``, ``bnb`` or ``enumerate`` as a method of :func:`uavplan.solve`
+    (Problem 3)."""
     answer = Answer.start(instance, task)
     early = answer.no_problem1_path()
     if early is not None:
@@ -52,7 +57,12 @@ def run(instance: Instance, task: Task) -> Result:
     )
     task.say(f"{task.method}: {task.objective} with {spent} ...")
     rel = answer.reliability
-    if task.method == "bnb":
+    if task.method == "outcome-label":
+        raw = outcome_labels(
+            instance, rel, budget, goal=goal, incumbents=answer.baseline.found(),
+            time_limit=task.time_limit,
+        )  # fmt: skip
+    elif task.method == "bnb":
         raw = branch_and_bound(
             instance, rel, budget, goal=goal, incumbents=answer.baseline.found(),
             time_limit=task.time_limit, max_nodes=task["max_nodes"],
@@ -83,13 +93,19 @@ def _budget(answer: Answer) -> int:
 
 
 def _certain(answer: Answer) -> Result:
-    """``prob1`` by the branch and bound with probability floor 1."""
+    """``prob1`` by the branch and bound or the label-setting with probability floor 1."""
     task = answer.task
     task.say(f"{task.method}: probability-1 front ...")
-    raw = branch_and_bound(
-        answer.instance, answer.reliability, task["budget"], goal="front", floor=Fraction(1),
-        time_limit=task.time_limit, max_nodes=task["max_nodes"],
-    )  # fmt: skip
+    if task.method == "outcome-label":
+        raw = outcome_labels(
+            answer.instance, answer.reliability, task["budget"], goal="front",
+            floor=Fraction(1), time_limit=task.time_limit,
+        )  # fmt: skip
+    else:
+        raw = branch_and_bound(
+            answer.instance, answer.reliability, task["budget"], goal="front",
+            floor=Fraction(1), time_limit=task.time_limit, max_nodes=task["max_nodes"],
+        )  # fmt: skip
     answer.stats.update(nodes=raw.stats.nodes, pruned=raw.stats.pruned, seconds=raw.stats.seconds)
     front = [
         answer.point(f, raw.complete, probability_bound=Fraction(1), lower_bound=True)

@@ -122,6 +122,9 @@ METHODS: tuple[Method, ...] = (
            {**_P2, "backend": None, "formulation": None, "max_sequences": None}),
     Method("label", 3, "label-setting on the all-fail flight (paths certain to arrive)",
            "solvers.certain_front:run", ("prob1",), {"reliability": None, "budget": None}),
+    Method("outcome-label", 3, "label-setting over outcome distributions (dominance by "
+           "transport of probability mass)", "solvers.probability_front:run", P3_OBJECTIVES,
+           {"reliability": None, "budget": None}),
     Method("bnb", 3, "branch and bound over outcome distributions",
            "solvers.probability_front:run", P3_OBJECTIVES,
            {"reliability": None, "budget": None, "max_nodes": None}),
@@ -146,9 +149,9 @@ METHODS: tuple[Method, ...] = (
 
 CERTIFIERS: dict[tuple[int, str], tuple[str, str]] = {
     **{(p, o): ("label", "milp") for p in (1, 2) for o in P12_OBJECTIVES},
-    (3, "prob1"): ("label", "bnb"),
-    (3, "max-probability"): ("bnb", "enumerate"),
-    (3, "tradeoff"): ("bnb", "enumerate"),
+    (3, "prob1"): ("label", "outcome-label"),
+    (3, "max-probability"): ("outcome-label", "bnb"),
+    (3, "tradeoff"): ("outcome-label", "bnb"),
 }
 """The two independent exact methods ``certify`` runs for each (problem, objective)."""
 

@@ -169,7 +169,8 @@ D2_CERTAIN = [(21, 161650.4102163506)]
 def test_dataset1_probability_one_front_by_both_methods(dataset1):
     """Data set 1: certainty needs 9 corrections (104864.384 m) or 10 (104827.377 m)."""
     res = solve(dataset1, "certify", "prob1", problem=3)
-    assert res.status is Status.OPTIMAL and res.proved_by(res.front[0]) == ["label", "bnb"]
+    assert res.status is Status.OPTIMAL
+    assert res.proved_by(res.front[0]) == ["label", "outcome-label"]
     assert_same_front(pairs(res.front), D1_CERTAIN)
     # Both methods report the Problem 1 optima alike, so certify lifts them.
     optima = res.stats["problem1_optima"]
@@ -181,12 +182,14 @@ def test_dataset1_probability_one_front_by_both_methods(dataset1):
 
 @pytest.mark.slow
 def test_dataset2_probability_one_front_by_both_methods(dataset2):
-    """Data set 2: certainty needs 21 corrections (161650.410 m), by label and by bnb."""
+    """Data set 2: certainty needs 21 corrections (161650.410 m), by label, by the label-setting
+    over outcome distributions (no budget) and by bnb."""
     # Against 109342.281 m with 12 when every correction succeeds. The branch and bound takes
-    # about 45 s to confirm it within 21 corrections.
+    # about 45 s to confirm it within 21 corrections; outcome-label about 0.5 s without a budget.
     label = solve(dataset2, "label", "prob1", problem=3)
+    outcome = solve(dataset2, "outcome-label", "prob1", problem=3)
     bnb = solve(dataset2, "bnb", "prob1", problem=3, budget=21)
-    for res in (label, bnb):
+    for res in (label, outcome, bnb):
         assert res.status is Status.OPTIMAL
         assert_same_front(pairs(res.front), D2_CERTAIN)
     assert label.front[0].lower_bound == pytest.approx(109342.28060273975)

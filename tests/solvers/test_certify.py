@@ -111,5 +111,5 @@ def test_certify_runs_the_registered_pair(dataset2):
         out = solve(dataset2, "certify", problem=problem)
         assert out.status is Status.OPTIMAL and out.proved_by(out.front[0]) == pair
     tradeoff = solve(dataset2, "certify", "tradeoff", problem=3, budget=13)
-    assert tradeoff.proved_by(tradeoff.front[0]) == ["bnb", "enumerate"]
+    assert tradeoff.proved_by(tradeoff.front[0]) == ["outcome-label", "bnb"]
     assert tradeoff.stats["budget"] == 13 and "problem1_optima" in tradeoff.stats

@@ -1,5 +1,6 @@
-"""Tests of Problem 3 by bnb and enumerate through solve: prob1, max-probability and tradeoff
-against the brute-force oracle and on boundary instances, budgets, the data sets and limits."""
+"""Tests of Problem 3 by outcome-label, bnb and enumerate through solve: prob1, max-probability
+and tradeoff against the brute-force oracle and on boundary instances, budgets, the data sets
+and limits."""
 
 from fractions import Fraction
 
@@ -14,7 +15,8 @@ from boundary import boundary_instance
 from helpers import E, H, S, V, make_instance
 from unreliable import CASES, REL, assert_same, case, outcomes
 
-SEARCHES = ("bnb", "enumerate")
+SEARCHES = ("outcome-label", "bnb", "enumerate")
+CERTAIN = ("bnb", "outcome-label")
 
 
 def triples(result):
@@ -35,13 +37,14 @@ def test_brute_force_cases_are_not_trivial():
     assert max(len(f) for f in fronts) == 3
 
 
+@pytest.mark.parametrize("method", CERTAIN)
 @pytest.mark.parametrize(("family", "seed"), CASES)
-def test_probability_one_front_by_bnb_equals_brute_force(family, seed):
-    """The branch and bound with floor 1 gives the oracle's probability-1 front, or none."""
+def test_probability_one_front_by_bnb_equals_brute_force(family, seed, method):
+    """Each search with floor 1 gives the oracle's probability-1 front, or none."""
     inst, rel = case(family, seed)
     values = outcomes(family, seed)
     expected = oracle.certain_front(inst, rel)
-    res = solve(inst, "bnb", "prob1", problem=3, reliability=rel)
+    res = solve(inst, method, "prob1", problem=3, reliability=rel)
     got = [(p.corrections, p.length) for p in res.front]
     assert [k for k, _ in got] == [k for k, _ in expected]
     assert all(same_length(a[1], b[1]) for a, b in zip(got, expected))
@@ -106,18 +109,20 @@ def test_other_success_probability_and_cap(seed):
     rel = Reliability(0.5, 8.0)
     values = oracle.outcomes(inst, rel)
     largest = max(k for _, k, _ in values)
-    res = solve(inst, "bnb", "tradeoff", problem=3, reliability=rel, budget=largest)
-    assert_same(triples(res), oracle.tradeoff(values, largest))
-    assert res.reliability == rel
+    for method in ("bnb", "outcome-label"):
+        res = solve(inst, method, "tradeoff", problem=3, reliability=rel, budget=largest)
+        assert_same(triples(res), oracle.tradeoff(values, largest))
+        assert res.reliability == rel
 
 
 def test_success_one_is_problem_1():
-    """With corrections that never fail, bnb's probability-1 front is the Problem 1 front."""
+    """With corrections that never fail, the probability-1 front is the Problem 1 front."""
     inst, _ = case("loose", 2)
     expected = oracle.front(inst)
-    res = solve(inst, "bnb", "prob1", problem=3, reliability=Reliability(1.0, 5.0))
-    assert [k for k, _ in expected] == [p.corrections for p in res.front]
-    assert all(same_length(L, p.length) for (_, L), p in zip(expected, res.front))
+    for method in CERTAIN:
+        res = solve(inst, method, "prob1", problem=3, reliability=Reliability(1.0, 5.0))
+        assert [k for k, _ in expected] == [p.corrections for p in res.front]
+        assert all(same_length(L, p.length) for (_, L), p in zip(expected, res.front))
 
 
 @pytest.mark.parametrize("method", SEARCHES)
@@ -144,14 +149,15 @@ BOUNDARY_SEEDS = range(30)
 
 @pytest.mark.parametrize("seed", BOUNDARY_SEEDS)
 def test_boundary_instances(seed):
-    """On boundary instances bnb's prob1 and both searches' max-probability match the oracle."""
+    """On boundary instances the searches' prob1 and max-probability match the oracle."""
     # The all-fail flight of the drawn path meets a limit or the cap to the ulp.
     inst = boundary_instance(seed, unreliable=0.6).instance
     rel = default_reliability(inst)
     certain = oracle.certain_front(inst, rel)
-    res = solve(inst, "bnb", "prob1", problem=3)
-    assert res.status is (Status.OPTIMAL if certain else Status.INFEASIBLE)
-    assert_same(triples(res), [(Fraction(1), k, L) for k, L in certain])
+    for method in CERTAIN:
+        res = solve(inst, method, "prob1", problem=3)
+        assert res.status is (Status.OPTIMAL if certain else Status.INFEASIBLE)
+        assert_same(triples(res), [(Fraction(1), k, L) for k, L in certain])
     values = oracle.outcomes(inst, rel)
     ks = sorted({k for _, k, _ in values})
     for budget in range(ks[0], ks[-1] + 1) if ks else [inst.n]:
@@ -182,21 +188,29 @@ D2_TRADEOFF_14 = [
     ],
 )
 def test_dataset_maximum_probability_by_both_methods(name, budget, expected, request):
-    """The data sets' likeliest paths, certified by bnb and enumerate alike."""
+    """The data sets' likeliest paths, certified by outcome-label and bnb, and by enumerate."""
     # At the fewest corrections the shortest path is the likeliest (data set 1: 0.64; data
     # set 2: 0.107); with 14 corrections data set 2 reaches 0.4096.
     inst = request.getfixturevalue(name)
     res = solve(inst, "certify", "max-probability", problem=3, budget=budget)
-    assert res.status is Status.OPTIMAL and res.proved_by(res.front[0]) == ["bnb", "enumerate"]
+    assert res.status is Status.OPTIMAL
+    assert res.proved_by(res.front[0]) == ["outcome-label", "bnb"]
     assert_same(triples(res), [expected])
+    listed = solve(inst, "enumerate", "max-probability", problem=3, budget=budget)
+    assert listed.status is Status.OPTIMAL and triples(listed) == triples(res)
     assert res.stats["budget"] == expected[1]
 
 
 def test_dataset2_tradeoff_within_14_corrections_by_both_methods(dataset2):
-    """Data set 2 within 14 corrections: seven non-dominated (probability, corrections) values."""
+    """Data set 2 within 14 corrections: seven non-dominated (probability, corrections) values,
+    by all three searches."""
     res = solve(dataset2, "certify", "tradeoff", problem=3, budget=14)
-    assert res.status is Status.OPTIMAL and res.proved_by(res.front[0]) == ["bnb", "enumerate"]
+    assert res.status is Status.OPTIMAL
+    assert res.proved_by(res.front[0]) == ["outcome-label", "bnb"]
     assert [(str(p), k) for p, k, _ in triples(res)] == D2_TRADEOFF_14
+    listed = solve(dataset2, "enumerate", "tradeoff", problem=3, budget=14)
+    assert listed.status is Status.OPTIMAL
+    assert_same(triples(listed), triples(res))
 
 
 def test_dataset1_tradeoff_front(dataset1):

@@ -12,7 +12,9 @@ def test_certify_takes_both_methods_options_with_the_values_both_accept():
     takes = registry.options_of(1, "certify", "pareto")
     assert {"backend", "formulation", "warm", "start", "incumbents"} <= set(takes)
     assert takes["start"] == ("greedy", "none", "astar", "ga")
-    assert set(registry.options_of(3, "certify", "prob1")) == {"reliability", "budget", "max_nodes"}
+    assert set(registry.options_of(3, "certify", "prob1")) == {"reliability", "budget"}
+    tradeoff = set(registry.options_of(3, "certify", "tradeoff"))
+    assert tradeoff == {"reliability", "budget", "max_nodes"}
 
 
 def test_every_objective_has_two_certifiers_that_solve_it():
@@ -44,5 +46,5 @@ def test_method_lists_per_problem():
     assert registry.methods(1) == [
         "label", "milp", "certify", "ga", "ga-traditional", "astar", "astar-basic",
     ]  # fmt: skip
-    assert registry.methods(3) == ["label", "bnb", "milp", "enumerate", "certify"]
+    assert registry.methods(3) == ["label", "outcome-label", "bnb", "milp", "enumerate", "certify"]
     assert registry.all_methods()[:5] == ["label", "milp", "certify", "ga", "ga-traditional"]

@@ -82,8 +82,8 @@ def test_defaults_are_filled_for_the_options_a_method_takes():
         (2, None, "label"),
         (3, None, "label"),
         (3, "prob1", "label"),
-        (3, "max-probability", "bnb"),
-        (3, "tradeoff", "bnb"),
+        (3, "max-probability", "outcome-label"),
+        (3, "tradeoff", "outcome-label"),
     ],
 )
 def test_the_default_method_is_the_objectives_first(problem, objective, method):

@@ -104,7 +104,8 @@ def test_check_problem3_with_simulation(run_cli):
         (["solve", "--success", "0.5"], "--success: only used by Problem 3"),
         (
             ["solve", "--problem", "3", "--objective", "tradeoff", "--method", "milp"],
-            "--method: milp does not solve the tradeoff objective (use bnb, enumerate, certify)",
+            "--method: milp does not solve the tradeoff objective "
+            "(use outcome-label, bnb, enumerate, certify)",
         ),
         (
             ["solve", "--problem", "3", "--objective", "pareto"],
