@@ -12,7 +12,9 @@ every ``r`` before it in its group -- an exact two-dimensional Pareto filter (ra
 compared as integers; no tolerance enters). :class:`Corners` is the cheap first pass: two
 labels per point (least ``(L, r)`` and least ``(r, L)`` ever kept there) remove most dominated
 candidates without sorting; this is safe because whatever a corner dominates, a kept label
-dominates (the corner, or by transitivity the label that dominated it since).
+dominates (the corner, or by transitivity the label that dominated it since). With the
+all-fail flight's second residual, :class:`Corners3` does the same on ``(L, r, s)`` with three
+corners per point; without it every candidate went to the merge's sort.
 """
 
 from __future__ import annotations
@@ -38,6 +40,51 @@ class Corners:
     def update(self, node: np.ndarray, L: np.ndarray, r: np.ndarray) -> None:
         _lexmin(self.L1, self.r1, node, L, r)
         _lexmin(self.r2, self.L2, node, r, L)
+
+
+class Corners3:
+    """:class:`Corners` with the all-fail flight's second residual ``s``: per point, three
+    labels ever kept there, least ``(L, r, s)``, least ``(r, L, s)`` and least ``(s, L, r)``.
+
+    The same argument makes the test safe: whatever a corner dominates on ``(L, r, s)``, a
+    kept label dominates. Only valid without critical masks.
+    """
+
+    def __init__(self, n: int) -> None:
+        self.c = [tuple(np.full(n, np.inf) for _ in range(3)) for _ in range(3)]
+
+    def update(self, node: np.ndarray, L: np.ndarray, r: np.ndarray, s: np.ndarray) -> None:
+        cols = {"L": L, "r": r, "s": s}
+        for corner, keys in zip(self.c, ("Lrs", "rLs", "sLr")):
+            _lexmin3(corner, node, tuple(cols[k] for k in keys))
+
+    def free(self, node: np.ndarray, L: np.ndarray, r: np.ndarray, s: np.ndarray) -> np.ndarray:
+        """Which candidates no corner dominates on ``(L, r, s)``."""
+        cols = {"L": L, "r": r, "s": s}
+        out = np.ones(node.size, dtype=bool)
+        for corner, keys in zip(self.c, ("Lrs", "rLs", "sLr")):
+            out &= ~np.logical_and.reduce([c[node] <= cols[k] for c, k in zip(corner, keys)])
+        return out
+
+
+def _lexmin3(
+    corner: tuple[np.ndarray, ...], node: np.ndarray, cols: tuple[np.ndarray, ...]
+) -> None:
+    """Lower ``corner[.][j]`` to the lexicographic minimum of it and every entry at ``j``."""
+    if not node.size:
+        return
+    x, y, z = cols
+    order = np.lexsort((z, y, x, node))
+    first = np.empty(order.size, dtype=bool)
+    first[:1] = True
+    first[1:] = node[order][1:] != node[order][:-1]
+    best = order[first]
+    j = node[best]
+    a, b, c = (col[j] for col in corner)
+    bx, by, bz = x[best], y[best], z[best]
+    lower = (bx < a) | ((bx == a) & ((by < b) | ((by == b) & (bz < c))))
+    for col, new in zip(corner, (bx, by, bz)):
+        col[j[lower]] = new[lower]
 
 
 def _lexmin(a: np.ndarray, b: np.ndarray, node: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
@@ -80,10 +127,10 @@ def survivors(
     ``(L, r, s)`` by :func:`_survivors_3d`; the others as before.
     """
     if s is not None and s.any():
-        pairs = np.column_stack([node.astype(np.uint64), mask if masks else 0 * mask])
-        _, group = np.unique(pairs, axis=0, return_inverse=True)
-        group = group.ravel()
-        wide = np.isin(group, group[s != 0])
+        group = _groups(node, mask, masks)
+        has_s = np.zeros(int(group.max(initial=-1)) + 1, dtype=bool)
+        has_s[group[s != 0]] = True
+        wide = has_s[group]
         keep = np.empty(node.size, dtype=bool)
         narrow = np.flatnonzero(~wide)
         old = np.arange(node.size) < n_old
@@ -94,6 +141,21 @@ def survivors(
         keep[idx] = _survivors_3d(node[idx], mask[idx], L[idx], r[idx], s[idx], old[idx])
         return keep
     return _survivors_2d(node, mask, L, r, np.arange(node.size) < n_old, masks)
+
+
+def _groups(node: np.ndarray, mask: np.ndarray, masks: bool) -> np.ndarray:
+    """A group number per entry, equal iff the entries share the point (and the mask, with
+    ``masks``): two integer sort keys instead of a row-wise ``np.unique``, which sorts the
+    rows as opaque bytes and was most of a continental all-fail solve."""
+    if not masks:
+        return node
+    order = np.lexsort((mask, node))
+    first = np.empty(order.size, dtype=bool)
+    first[:1] = True
+    first[1:] = (node[order][1:] != node[order][:-1]) | (mask[order][1:] != mask[order][:-1])
+    group = np.empty(order.size, dtype=np.int64)
+    group[order] = np.cumsum(first) - 1
+    return group
 
 
 def _survivors_3d(

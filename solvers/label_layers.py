@@ -25,7 +25,7 @@ from typing import NamedTuple
 import numpy as np
 
 from ..model import Instance
-from .dominance import Corners, survivors
+from .dominance import Corners, Corners3, survivors
 from .known_paths import KnownPaths, Point
 from .tolerance import BOUND_TOL
 
@@ -110,6 +110,7 @@ class LayerArcs:
         )
         self.two_residuals = bool(self.head_capped.any())
         self.use_corners = not (self.use_masks or self.two_residuals)
+        self.use_corners3 = self.two_residuals and not self.use_masks
 
 
 class Layer(NamedTuple):
@@ -183,6 +184,7 @@ def extend(
     bound: tuple[int, KnownPaths, int | None] | None,
     corners: Corners,
     stats: LabelStats,
+    corners3: Corners3 | None = None,
 ) -> tuple[np.ndarray, ...]:
     """Extend labels ``a .. b - 1`` of ``layer`` along all their arcs; return the candidates
     ``(point, mask, L, r, s, parent)`` that meet the limits, the bounds and the corner test.
@@ -227,6 +229,10 @@ def extend(
         )
         stats.dominated += int(free.size - np.count_nonzero(free))
         idx, arc, src, r, second = idx[free], arc[free], src[free], r[free], second[free]
+    elif t.use_corners3 and corners3 is not None:
+        free = corners3.free(heads[arc], Lp[idx], r, second)
+        stats.dominated += int(free.size - np.count_nonzero(free))
+        idx, arc, src, r, second = idx[free], arc[free], src[free], r[free], second[free]
     return heads[arc], layer.mask[src] | t.head_bit[arc], Lp[idx], r, second, layer.label[src]
 
 
@@ -239,6 +245,7 @@ class _Layers:
         self.labels = LabelStore()
         self.kept = _Kept(instance.n)
         self.corners = Corners(instance.n)
+        self.corners3 = Corners3(instance.n) if self.t.use_corners3 else None
         self.arrivals: list[Point] = []
         start = np.array([instance.start], dtype=np.int64)
         self.layer = Layer(
@@ -296,6 +303,7 @@ class _Layers:
                     bound,
                     self.corners,
                     self.stats,
+                    self.corners3,
                 )
             )
         columns = [np.concatenate(col) for col in zip(*parts)]
@@ -305,6 +313,8 @@ class _Layers:
         self.layer = Layer(node, L, r, s, mask, self.labels.extend(node, columns[5][new]))
         self.stats.labels += int(node.size)
         self.corners.update(node, L, r)
+        if self.corners3 is not None:
+            self.corners3.update(node, L, r, s)
         beam = self.ask.beam
         if beam is not None and node.size > beam:
             t = self.t

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from uavplan.solvers.dominance import Corners, survivors
+from uavplan.solvers.dominance import Corners, Corners3, survivors
 
 
 def brute(node, mask, L, r, s, n_old):
@@ -48,3 +48,27 @@ def test_corners_keep_the_least_pairs():
     c.update(np.array([0]), np.array([2.0]), np.array([3.0]))
     assert (c.L1[0], c.r1[0]) == (2.0, 3.0) and (c.r2[0], c.L2[0]) == (1.0, 3.0)
     assert (c.L1[1], c.r1[1]) == (5.0, 2.0)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_three_residual_corners_only_drop_what_a_seen_label_dominates(seed):
+    """A candidate Corners3 drops is at least some label fed to it on (L, r, s), and each
+    corner is the lexicographic least of its order among the labels fed at its point."""
+    rng = np.random.default_rng(seed)
+    c = Corners3(3)
+    seen = []
+    for _ in range(5):
+        node = rng.integers(0, 3, 8)
+        L, r, s = (rng.integers(0, 4, 8).astype(float) for _ in range(3))
+        c.update(node, L, r, s)
+        seen += list(zip(node.tolist(), L.tolist(), r.tolist(), s.tolist()))
+    for j in range(3):
+        here = [(L, r, s) for n, L, r, s in seen if n == j]
+        least = [min(here), min((r, L, s) for L, r, s in here), min((s, L, r) for L, r, s in here)]
+        assert [tuple(float(col[j]) for col in corner) for corner in c.c] == least
+    node = rng.integers(0, 3, 200)
+    L, r, s = (rng.integers(0, 5, 200).astype(float) for _ in range(3))
+    dropped = ~c.free(node, L, r, s)
+    assert dropped.any()
+    for i in np.flatnonzero(dropped).tolist():
+        assert any(n == node[i] and a <= L[i] and b <= r[i] and d <= s[i] for n, a, b, d in seen)
