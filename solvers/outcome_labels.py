@@ -33,6 +33,9 @@ Dominance (proof)
 
     and Xσ has no more corrections and no greater length (float addition is monotone), so
     every value Yσ attains, Xσ attains or beats in all three objectives: Y can be dropped.
+    The distributions compared are those kept after the bound below drops states: a state
+    dropped from X has no completion within K - k_X >= K - k_Y corrections, so f is 0 there
+    for every σ that Y may still fly, and the sums above are unchanged by leaving it out.
     :func:`covers` looks for the transport greedily -- Y's states in increasing v, each drawing
     on X's states with v_x <= v_y, the one of largest h_x <= h_y first. It is a sufficient
     test only: when it misses a transport, Y is kept, which costs time, never exactness.
