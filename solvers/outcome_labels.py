@@ -67,9 +67,12 @@ Elementarity (decremental state-space relaxation)
     accumulate, so this ends.
 
 Independence
-    Nothing here is shared with the branch and bound (:mod:`uavplan.solvers.outcome_search`)
-    but the error rule, the Problem 1 cost to go and the goal's covering rule; every returned
-    path goes through the checker, whose own exact propagation must give the same rational.
+    The branch and bound (:mod:`uavplan.solvers.outcome_search`) shares with this module the
+    error rule, the Problem 1 cost to go, the goal's covering rule and :func:`covers` (tested
+    on its own against every down-set); the search order (layers here, depth first there),
+    the mass arithmetic (integers here, fractions there), the distributions' propagation, the
+    bounds' code and the elementarity rounds are written apart. Every returned path goes
+    through the checker, whose own exact propagation must give the same rational.
 """
 
 from __future__ import annotations

@@ -32,13 +32,35 @@ Bounds (backward, exact Problem 1 cost to go)
 Goals
     See :mod:`uavplan.solvers.probability_goal`.
 
+Dominance
+    A node popped at point m is dropped when a node X expanded earlier at m dominates it:
+    no more corrections, no greater length, no visited critical point (below) the node has
+    not visited, and a transport of all of the node's exact mass onto X's at componentwise
+    smaller or equal states (:func:`~uavplan.solvers.outcome_labels.covers`). Then X followed
+    by any continuation is at least as good in all three objectives (the proof is in
+    :mod:`uavplan.solvers.outcome_labels`; it holds for the distributions left after the
+    budget rule above, since a state dropped from X has no completion within the budget
+    either label has left). ``dominance=False`` is the plain enumeration of elementary
+    paths, without it.
+
+Elementarity (with dominance)
+    A dominating node may have visited points that the dominated one's continuations use, so
+    with dominance the search allows revisiting every point except A and the *critical*
+    ones; if a path it returns repeats a point, that point becomes critical and the search
+    runs again, the elementary points found so far as incumbents (the decremental
+    state-space relaxation of :mod:`uavplan.solvers.label_setting`). Each round's goal
+    values bound the elementary ones, so a round whose paths are all elementary is exact.
+
 Exactness
-    The search is a depth-first enumeration of all elementary paths with at most K
-    corrections, cut only by those two rules, each of which only discards extensions no
-    better than a point already found. So when it runs to the end the incumbent (or the
-    front) is exact. Each arrival's probability is summed from the exact masses, and the
-    path then goes through the checker, whose own exact propagation must give the same
-    rational.
+    Without dominance the search is a depth-first enumeration of all elementary paths with at
+    most K corrections, cut only by the two rules above, each of which only discards
+    extensions no better than a point already found. With dominance, take a goal value and a
+    path P attaining it, and P's first prefix the search does not expand: a bound covers it,
+    or an expanded node X dominates it and X followed by the rest of P attains the value,
+    with its first unexpanded prefix further along P. So when the search runs to the end the
+    incumbent (or the front) is exact. Each arrival's probability is summed from the exact
+    masses, and the path then goes through the checker, whose own exact propagation must
+    give the same rational.
 
 Limits
     A time limit or a node limit stops the search early; the incumbent is then only feasible,
@@ -58,7 +80,8 @@ import numpy as np
 
 from ..model import Instance, Reliability
 from .cost_to_go import CostToGo
-from .probability_goal import LENGTH_TOL, Found, Goal, SearchResult, SearchStats
+from .outcome_labels import covers
+from .probability_goal import LENGTH_TOL, SCREEN, Found, Goal, SearchResult, SearchStats
 from .status import Stop
 
 MAX_NODES = 5_000_000
@@ -126,8 +149,9 @@ def branch_and_bound(
     incumbents: Sequence[Found] = (),
     time_limit: float | None = None,
     max_nodes: int = MAX_NODES,
+    dominance: bool = True,
 ) -> SearchResult:
-    """Search every elementary path with at most ``budget`` corrections (module docstring).
+    """Search the paths with at most ``budget`` corrections (module docstring).
 
     Parameters
     ----------
@@ -144,37 +168,109 @@ def branch_and_bound(
         prune.
     time_limit, max_nodes
         Limits; when one stops the search the result is not ``complete``.
+    dominance
+        Drop nodes that a node expanded earlier dominates, under the elementarity
+        relaxation (module docstring); off: the plain enumeration of elementary paths, kept
+        as the baseline.
     """
     began = time.perf_counter()
     deadline = began + (math.inf if time_limit is None else time_limit)
     net = _Network(instance, reliability)
     budget = instance.n if budget is None else budget
-    target = Goal(goal, [f for f in incumbents if f.corrections <= budget], floor)
+    known = [f for f in incumbents if f.corrections <= budget]
     stats = SearchStats()
-    root = _Node(
-        (instance.start,), 0, 0.0, np.zeros(1), np.zeros(1), np.ones(1), [Fraction(1)],
-        ((Fraction(1), 0, 0.0),),
-    )  # fmt: skip
-    stack = [root]
-    while stack:
-        node = stack.pop()
-        if target.prunes_all(node.stairs):
-            stats.pruned += 1
-            continue
-        stats.nodes += 1
-        if stats.nodes > max_nodes or time.perf_counter() > deadline:
-            stack.append(node)
-            break
-        stack.extend(_children(net, node, budget, target, stats))
-    stats.seconds = time.perf_counter() - began
-    bound = max(target.best_probability(), max((n.p_bound for n in stack), default=Fraction(0)))
-    if not stack:
-        return SearchResult(target.points, Stop.COMPLETE, bound, stats)
-    if stats.nodes > max_nodes:
-        return SearchResult(
-            target.points, Stop.WORK_LIMIT, bound, stats, f"node limit {max_nodes} reached"
-        )
-    return SearchResult(target.points, Stop.TIME_LIMIT, bound, stats, "time limit reached")
+    # None: no point may be revisited (the plain enumeration); else only these.
+    critical: set[int] | None = set() if dominance else None
+    while True:
+        target = Goal(goal, known, floor)
+        search = _Search(net, budget, target, stats, critical)
+        stack = search.run(deadline, max_nodes)
+        elementary = [f for f in target.points if len(set(f.rows)) == len(f.rows)]
+        if stack:
+            stats.seconds = time.perf_counter() - began
+            kept = Goal(goal, known + elementary, floor)
+            bound = max(kept.best_probability(), max(n.p_bound for n in stack))
+            if stats.nodes > max_nodes:
+                return SearchResult(
+                    kept.points, Stop.WORK_LIMIT, bound, stats, f"node limit {max_nodes} reached"
+                )
+            return SearchResult(kept.points, Stop.TIME_LIMIT, bound, stats, "time limit reached")
+        repeated = {r for f in target.points for r in f.rows if f.rows.count(r) > 1}
+        if critical is None or not repeated:
+            stats.seconds = time.perf_counter() - began
+            return SearchResult(target.points, Stop.COMPLETE, target.best_probability(), stats)
+        critical |= repeated
+        known = known + elementary
+
+
+class _Search:
+    """One depth-first search: the stack, and the nodes expanded so far per point (for the
+    dominance test) when ``critical`` is a set."""
+
+    def __init__(
+        self,
+        net: _Network,
+        budget: int,
+        target: Goal,
+        stats: SearchStats,
+        critical: set[int] | None,
+    ) -> None:
+        self.net, self.budget, self.target, self.stats = net, budget, target, stats
+        self.critical = critical
+        self.expanded: dict[int, list[tuple[int, float, float, frozenset[int], _Node]]] = {}
+
+    def run(self, deadline: float, max_nodes: int) -> list[_Node]:
+        """Search to the end (return ``[]``) or to a limit (return the open nodes)."""
+        net, target, stats = self.net, self.target, self.stats
+        root = _Node(
+            (net.instance.start,), 0, 0.0, np.zeros(1), np.zeros(1), np.ones(1),
+            [Fraction(1)], ((Fraction(1), 0, 0.0),),
+        )  # fmt: skip
+        stack = [root]
+        while stack:
+            node = stack.pop()
+            if target.prunes_all(node.stairs):
+                stats.pruned += 1
+                continue
+            if self.critical is not None and self._dominated(node):
+                stats.pruned += 1
+                continue
+            stats.nodes += 1
+            if stats.nodes > max_nodes or time.perf_counter() > deadline:
+                stack.append(node)
+                return stack
+            blocked = list(node.rows) if self.critical is None else self._seen(node)
+            stack.extend(_children(net, node, self.budget, target, stats, blocked))
+        return []
+
+    def _seen(self, node: _Node) -> list[int]:
+        """The points a child may not visit: A and the critical points visited."""
+        assert self.critical is not None
+        return [node.rows[0], *(r for r in node.rows if r in self.critical)]
+
+    def _dominated(self, node: _Node) -> bool:
+        """Whether a node expanded earlier at the same point dominates ``node``; if not,
+        ``node`` joins them (module docstring, Dominance)."""
+        assert self.critical is not None
+        seen = frozenset(r for r in node.rows if r in self.critical)
+        mass = float(node.w.sum())
+        here = self.expanded.setdefault(node.rows[-1], [])
+        for k, L, w, crit, other in here:
+            if k > node.k or L > node.L or w < mass - SCREEN or not crit <= seen:
+                continue
+            if _transport(other, node):
+                return True
+        here.append((node.k, node.L, mass, seen, node))
+        return False
+
+
+def _transport(x: _Node, y: _Node) -> bool:
+    """Whether all of y's mass moves onto x's at componentwise smaller or equal states
+    (:func:`~uavplan.solvers.outcome_labels.covers`, on one integer scale)."""
+    scale = math.lcm(*(m.denominator for m in x.exact), *(m.denominator for m in y.exact))
+    xs = (x.v.tolist(), x.h.tolist(), [int(m * scale) for m in x.exact])
+    ys = (y.v.tolist(), y.h.tolist(), [int(m * scale) for m in y.exact])
+    return covers(xs, ys)
 
 
 class _Expansion:
@@ -209,6 +305,7 @@ def _children(
     budget: int,
     target: Goal,
     stats: SearchStats,
+    blocked: list[int],
 ) -> list[_Node]:
     """Expand ``node``: record its arrival at B and return its unpruned children, the most
     promising last (the stack pops them first)."""
@@ -218,7 +315,7 @@ def _children(
         return []
     j, rule = ex.j, net.rule
     visited = np.zeros(net.instance.n, dtype=bool)
-    visited[list(node.rows)] = True
+    visited[blocked] = True
     ok = (~ex.into_end & ~visited[j])[:, None] & rule.at_correction(
         ex.V, ex.H, net.vlim[j][:, None], net.hlim[j][:, None]
     )

@@ -185,7 +185,7 @@ def test_dataset2_probability_one_front_by_both_methods(dataset2):
     """Data set 2: certainty needs 21 corrections (161650.410 m), by label, by the label-setting
     over outcome distributions (no budget) and by bnb."""
     # Against 109342.281 m with 12 when every correction succeeds. The branch and bound takes
-    # about 45 s to confirm it within 21 corrections; outcome-label about 0.5 s without a budget.
+    # about 10 s to confirm it within 21 corrections; outcome-label about 0.5 s without a budget.
     label = solve(dataset2, "label", "prob1", problem=3)
     outcome = solve(dataset2, "outcome-label", "prob1", problem=3)
     bnb = solve(dataset2, "bnb", "prob1", problem=3, budget=21)

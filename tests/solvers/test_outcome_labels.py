@@ -139,3 +139,13 @@ def test_dataset2_complete_tradeoff_front(dataset2):
     got = [(str(p.report.exact_probability), p.corrections, round(p.length, 1)) for p in res.front]
     assert got == D2_TRADEOFF
     assert default_reliability(dataset2).success == 0.8
+
+
+def test_a_repeated_point_becomes_critical_and_the_answer_stays_exact():
+    """Tight case 6 within 5 corrections: the first round's likeliest path repeats a point,
+    which the second round forbids; the answer is the oracle's and elementary."""
+    inst, rel = case("tight", 6)
+    raw = outcome_labels(inst, rel, 5, beam=None)
+    assert raw.stats.rounds == 2 and len(raw.stats.critical) == 1
+    assert_same(values_of(raw.points), [oracle.most_probable(outcomes("tight", 6), 5)])
+    assert all(len(set(f.rows)) == len(f.rows) for f in raw.points)

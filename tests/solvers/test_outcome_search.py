@@ -70,3 +70,22 @@ def test_probabilities_never_rise_along_returned_paths():
         arriving = [leg.arriving for leg in point.report.legs]
         assert all(0 <= b <= a <= 1 for a, b in zip(arriving, arriving[1:]))
         assert 0 < point.probability <= arriving[-1]
+
+
+@pytest.mark.parametrize(("family", "seed"), [("loose", 1), ("tight", 2), ("tight", 6)])
+def test_with_and_without_dominance_equal_brute_force(family, seed):
+    """The plain enumeration (dominance off, the baseline) and the search with dominance and
+    its elementarity relaxation (revisits allowed but for critical points) give the oracle's
+    front at every budget, on elementary paths."""
+    inst, rel = case(family, seed)
+    values = outcomes(family, seed)
+    for budget in sorted({k for _, k, _ in values}):
+        plain = branch_and_bound(inst, rel, budget, goal="front", dominance=False)
+        fast = branch_and_bound(inst, rel, budget, goal="front")
+        for raw in (plain, fast):
+            assert raw.complete
+            assert_same(
+                sorted(values_of(raw.points), key=lambda v: (v[1], -v[0], v[2])),
+                oracle.tradeoff(values, budget),
+            )
+            assert all(len(set(f.rows)) == len(f.rows) for f in raw.points)
