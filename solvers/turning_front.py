@@ -46,6 +46,9 @@ class TurningStats:
     milp_seconds: float = 0.0
     cost_to_go_suffixes: int = 0
     cost_to_go_seconds: float = 0.0
+    margin_seconds: float = 0.0
+    budget_suffixes: int = 0
+    budget_seconds: float = 0.0
     cuts: int = 0
 
     def sequences_upto(self, k: int) -> int:

@@ -28,12 +28,17 @@ The enumeration (layered like :mod:`uavplan.solvers.label_layers`)
       :math:`q = \max(k + 1 + C(m, r), k_1)` -- :math:`k_1` the fewest corrections of any
       Problem 1 path -- the label is dropped when
       :math:`L + \max(\ell(m), G(m, r)) \ge U(q) + \text{tol}`, where :math:`U(q)` is the
-      shortest known path feasible under turning with at most q corrections. (A cheaper test
-      with :math:`\ell` and :math:`c` runs first, before the leg is flown.) In the paper's
-      model every leg flown from a set heading adds at least :math:`(\pi - 2)R` to its
-      chord (it needs :math:`r_j \ge R`), and at least :math:`C(m, r) + 1` legs are left,
-      so the bound gains :math:`(C(m, r) + 1)(\pi - 2)R` there
-      (:func:`~uavplan.model.turning.least_excess`).
+      shortest known path feasible under turning with at most q corrections. Sharper
+      still, the label is dropped unless some completion budget :math:`c \ge C(m, r)` could
+      pay: :math:`L + G_c(m, r) < U(\max(k + 1 + c, k_1)) + \text{tol}`, with :math:`G_c`
+      the shortest Problem 1 completion with at most c corrections
+      (:mod:`.budget_cost_to_go`, which proves it exact: a completion with c corrections
+      flies at least :math:`G_c` and makes a path with :math:`k + 1 + c` corrections). (A
+      cheaper test with :math:`\ell` and :math:`c` runs first, before the leg is flown.)
+      In the paper's model every leg flown from a set heading adds at least
+      :math:`(\pi - 2)R` to its chord (it needs :math:`r_j \ge R`), and at least
+      :math:`C(m, r) + 1` legs are left, so the bound gains :math:`(C(m, r) + 1)(\pi - 2)R`
+      there (:func:`~uavplan.model.turning.least_excess`).
 
     There is no dominance between labels: the future of a label depends on its heading, and two
     labels at one point with different headings are not comparable. The bound does the work.
@@ -61,7 +66,9 @@ Exactness
 
 Upper bounds
     Before the exact search: the Problem 1 front's paths, flown under turning (each one whose
-    errors stay within the limits is feasible); a beam search -- the same layers keeping only
+    errors stay within the limits is feasible); the Problem 1 fronts with every limit lowered
+    by each of :data:`MARGINS` (paths that keep clear of the limits, so that the turns' excess
+    seldom breaks them), flown likewise; a beam search -- the same layers keeping only
     :data:`BEAM_WIDTH` labels per layer, fewest corrections still needed first, then least
     :math:`L + \ell(m)`; and the caller's paths. They only feed :math:`U`.
 
@@ -75,8 +82,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Sequence
+from dataclasses import replace
+
+import numpy as np
 
 from ..model import Instance, Turning
+from .budget_cost_to_go import BudgetCostToGo
 from .cost_to_go import CostToGo
 from .known_paths import KnownPaths, Point, pareto_points
 from .label_setting import label_front
@@ -100,6 +111,9 @@ BEAM_WIDTH = 64
 MAX_LABELS = 2_000_000
 """Default cap on the labels the exact enumeration creates before it stops unfinished."""
 
+MARGINS = (0.03,)
+"""Error margins of the Problem 1 fronts flown as upper bounds (:func:`_margin_paths`)."""
+
 
 def turning_front(
     instance: Instance,
@@ -111,6 +125,8 @@ def turning_front(
     upper_bounds: Sequence[Sequence[int]] = (),
     beam_width: int | None = BEAM_WIDTH,
     cost_to_go: bool = True,
+    budgets: bool = True,
+    margins: Sequence[float] = MARGINS,
 ) -> TurningFront:
     """Compute the exact Problem 2 Pareto front (corrections, flown length) by enumeration.
 
@@ -133,6 +149,12 @@ def turning_front(
     cost_to_go
         Bound labels by the exact Problem 1 cost to go of :mod:`.cost_to_go` as well as by the
         chord bound (off: the chord bound alone, for testing and measuring).
+    budgets
+        Bound labels by the cost to go per correction budget of :mod:`.budget_cost_to_go`
+        too (off: the route as it was, the baseline).
+    margins
+        Error margins of the Problem 1 fronts whose paths are flown as upper bounds (empty:
+        none).
 
     Returns
     -------
@@ -159,6 +181,10 @@ def turning_front(
     relaxed = Relaxation(relax)
     flight = Flight(instance, turning)
     known = _seed(instance, turning, flight, upper_bounds, relaxation.points)
+    if margins:
+        t0 = time.perf_counter()
+        _margin_paths(instance, flight, known, margins, max_corrections)
+        stats.margin_seconds = time.perf_counter() - t0
     if beam_width is not None:
         t0 = time.perf_counter()
         limits = Limits(max_corrections, beam_width, deadline, math.inf)
@@ -167,6 +193,8 @@ def turning_front(
     stats.upper_bound_paths = len(known.points)
     if cost_to_go:
         _cost_to_go(instance, flight, float(known(relaxed.fewest)), stats)
+        if budgets:
+            _budget_cost_to_go(instance, flight, known, relaxed.fewest, stats)
     t0 = time.perf_counter()
     run = Enumeration(
         flight, known, relaxed, Limits(max_corrections, None, deadline, max_labels), stats
@@ -191,6 +219,52 @@ def _cost_to_go(instance: Instance, flight: Flight, cutoff: float, stats: Turnin
     flight.corrections_to_go = CostToGo(instance, corrections=True)
     stats.cost_to_go_suffixes = flight.cost_to_go.size + flight.corrections_to_go.size
     stats.cost_to_go_seconds = time.perf_counter() - t0
+
+
+def _budget_cost_to_go(
+    instance: Instance, flight: Flight, known: KnownPaths, fewest: int, stats: TurningStats
+) -> None:
+    """Give the flight the Problem 1 cost to go per correction budget. A suffix with c
+    corrections from point i lies on paths with at least ``max(k_1, c_A(i) + c)``
+    corrections (``c_A(i)``: the fewest up to and including i), so U there is its cutoff."""
+    widest = known.max_corrections()
+    if widest is None:
+        return
+    t0 = time.perf_counter()
+    upto = np.asarray(instance.arcs.corrections_from_start)
+
+    def cutoff(c: np.ndarray, i: np.ndarray) -> np.ndarray:
+        reach = upto[i]
+        q = np.maximum(np.where(np.isfinite(reach), reach, 0.0) + c, fewest).astype(np.int64)
+        return np.where(np.isfinite(reach), known(q), -np.inf)
+
+    flight.budget_to_go = BudgetCostToGo(instance, max(widest - 1, 0), cutoff)
+    stats.budget_suffixes = flight.budget_to_go.size
+    stats.budget_seconds = time.perf_counter() - t0
+
+
+def _margin_paths(
+    instance: Instance,
+    flight: Flight,
+    known: KnownPaths,
+    margins: Sequence[float],
+    max_corrections: int | None,
+) -> None:
+    """Fly, as upper bounds, the Problem 1 front's paths with every limit lowered by each
+    margin: paths that keep clear of the limits, so the turns' excess may not break them."""
+    p = instance.params
+    for margin in margins:
+        tight = replace(
+            p, alpha1=p.alpha1 - margin, alpha2=p.alpha2 - margin, beta1=p.beta1 - margin,
+            beta2=p.beta2 - margin, theta=p.theta - margin,
+        )  # fmt: skip
+        if min(tight.alpha1, tight.alpha2, tight.beta1, tight.beta2, tight.theta) <= 0:
+            continue
+        front = label_front(instance.with_params(tight), max_corrections=max_corrections)
+        for _, _, rows in front.points:
+            ok, length = flight.rows(rows)
+            if ok:
+                known.add(len(rows) - 2, length, rows)
 
 
 def _seed(

@@ -21,6 +21,7 @@ import numpy as np
 from ..model import Instance, Turning
 from ..model.turning import least_excess
 from ..model.turning_flight import fly_legs
+from .budget_cost_to_go import BudgetCostToGo
 from .cost_to_go import CostToGo
 from .known_paths import KnownPaths, Point
 from .label_layers import CHUNK_ARCS
@@ -43,6 +44,7 @@ class Flight:
             self.lb = self.lb + (self.needed + 1.0) * self.excess
         self.cost_to_go: CostToGo | None = None
         self.corrections_to_go: CostToGo | None = None
+        self.budget_to_go: BudgetCostToGo | None = None
         self.has_end = np.zeros(n, dtype=bool)
         self.has_end[arcs.tails[arcs.heads == instance.end]] = True
         self.start_heading = np.zeros(3) if turning.heading is None else np.array(turning.heading)
@@ -232,14 +234,45 @@ class Enumeration:
         v = rule.grow(layer.v[src], d)
         h = rule.grow(layer.h[src], d)
         ok = flyable & rule.at_correction(v, h, flight.vlim[head], flight.hlim[head])
-        ahead, q, ok = self.ahead(head, rule.residual(head, v, h), q, ok, k)
+        residual = rule.residual(head, v, h)
+        ahead, q, ok = self.ahead(head, residual, q, ok, k)
         bound = ok & (L + ahead < self.known(q) + BOUND_TOL)
+        if flight.budget_to_go is not None and bound.any():
+            bound[bound] = self.budgets(head[bound], residual[bound], L[bound], ahead[bound], k)
         stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(bound))
         stats.limit_pruned += int(ok.size - np.count_nonzero(ok))
         idx = np.flatnonzero(bound)
         src, head, L, v, h, heading = src[idx], head[idx], L[idx], v[idx], h[idx], heading[idx]
         v, h = rule.correct(head, v, h)
         return src, head, L, v, h, heading
+
+    def budgets(
+        self, head: np.ndarray, residual: np.ndarray, L: np.ndarray, ahead: np.ndarray, k: int
+    ) -> np.ndarray:
+        """Whether some completion budget c could still pay for each arrival (the test of
+        :mod:`.budget_cost_to_go`): ``L`` plus the budget's cost to go (and ``ahead``, every
+        budget's bound) below U at ``k + 1 + c`` corrections."""
+        flight, known, fewest = self.flight, self.known, self.relaxed.fewest
+        table = flight.budget_to_go
+        assert table is not None and flight.corrections_to_go is not None
+        need = np.maximum(flight.corrections_to_go(head, residual), flight.needed[head])
+        widest = known.max_corrections()
+        top = min(table.top, len(table.tables) - 1, widest - k - 1 if widest is not None else -1)
+        alive = np.zeros(head.size, dtype=bool)
+        low = int(need.min()) if head.size else 0
+        for c in range(max(low, 0), top + 1):
+            sel = np.flatnonzero(~alive & (need <= c))
+            if not sel.size:
+                continue
+            togo = table(c, head[sel], residual[sel])
+            if flight.excess:
+                togo = togo + (need[sel] + 1.0) * flight.excess
+            cap = known(max(k + 1 + c, fewest))
+            alive[sel] = L[sel] + np.maximum(ahead[sel], togo) < cap + BOUND_TOL
+        rest = np.flatnonzero(~alive)
+        q = np.maximum(np.maximum(k + 1 + need[rest], k + 2 + top), fewest)
+        alive[rest] = L[rest] + ahead[rest] < known(q) + BOUND_TOL
+        return alive
 
     def ahead(
         self, head: np.ndarray, residual: np.ndarray, q: np.ndarray, ok: np.ndarray, k: int
