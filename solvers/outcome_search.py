@@ -217,7 +217,7 @@ class _Search:
     ) -> None:
         self.net, self.budget, self.target, self.stats = net, budget, target, stats
         self.critical = critical
-        self.expanded: dict[int, list[tuple[int, float, float, frozenset[int], _Node]]] = {}
+        self.expanded: dict[int, list[tuple[int, float, float, frozenset[int], _Masses]]] = {}
 
     def run(self, deadline: float, max_nodes: int) -> list[_Node]:
         """Search to the end (return ``[]``) or to a limit (return the open nodes)."""
@@ -255,22 +255,32 @@ class _Search:
         seen = frozenset(r for r in node.rows if r in self.critical)
         mass = float(node.w.sum())
         here = self.expanded.setdefault(node.rows[-1], [])
+        mine = _Masses(node)
         for k, L, w, crit, other in here:
             if k > node.k or L > node.L or w < mass - SCREEN or not crit <= seen:
                 continue
-            if _transport(other, node):
+            if other.cover(mine):
                 return True
-        here.append((node.k, node.L, mass, seen, node))
+        here.append((node.k, node.L, mass, seen, mine))
         return False
 
 
-def _transport(x: _Node, y: _Node) -> bool:
-    """Whether all of y's mass moves onto x's at componentwise smaller or equal states
-    (:func:`~uavplan.solvers.outcome_labels.covers`, on one integer scale)."""
-    scale = math.lcm(*(m.denominator for m in x.exact), *(m.denominator for m in y.exact))
-    xs = (x.v.tolist(), x.h.tolist(), [int(m * scale) for m in x.exact])
-    ys = (y.v.tolist(), y.h.tolist(), [int(m * scale) for m in y.exact])
-    return covers(xs, ys)
+class _Masses:
+    """A node's states as lists and its exact masses as integers over one denominator, for
+    :func:`~uavplan.solvers.outcome_labels.covers`."""
+
+    def __init__(self, node: _Node) -> None:
+        self.v, self.h = node.v.tolist(), node.h.tolist()
+        self.den = math.lcm(*(m.denominator for m in node.exact))
+        self.nums = [m.numerator * (self.den // m.denominator) for m in node.exact]
+
+    def cover(self, y: _Masses) -> bool:
+        """Whether all of y's mass moves onto this node's at componentwise smaller or equal
+        states."""
+        den = math.lcm(self.den, y.den)
+        xs = (self.v, self.h, [n * (den // self.den) for n in self.nums])
+        ys = (y.v, y.h, [n * (den // y.den) for n in y.nums])
+        return covers(xs, ys)
 
 
 class _Expansion:

@@ -149,3 +149,13 @@ def test_a_repeated_point_becomes_critical_and_the_answer_stays_exact():
     assert raw.stats.rounds == 2 and len(raw.stats.critical) == 1
     assert_same(values_of(raw.points), [oracle.most_probable(outcomes("tight", 6), 5)])
     assert all(len(set(f.rows)) == len(f.rows) for f in raw.points)
+
+
+@pytest.mark.slow
+def test_dataset2_complete_tradeoff_front_certified(dataset2):
+    """certify: outcome-label and bnb agree on data set 2's 23-point trade-off front."""
+    res = solve(dataset2, "certify", "tradeoff", problem=3)
+    assert res.status is Status.OPTIMAL
+    assert all(res.proved_by(p) == ["outcome-label", "bnb"] for p in res.front)
+    got = [(str(p.report.exact_probability), p.corrections, round(p.length, 1)) for p in res.front]
+    assert got == D2_TRADEOFF
