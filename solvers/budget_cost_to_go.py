@@ -32,6 +32,13 @@ Computation
     ranks, no tolerance). A suffix from i with c corrections is dropped when the shortest
     chord path from A to i plus its length reaches ``cutoff(c)``, a length that no path
     through such a suffix can beat and still matter (:meth:`BudgetCostToGo.__init__`).
+
+The tables stand in for G and C
+    Once a layer adds nothing (:attr:`BudgetCostToGo.converged`), its table is :math:`G`
+    and the budget at which a point's best tolerance first reaches r is :math:`C(m, r)`,
+    both over the suffixes the cutoffs keep. A label that only the cutoffs leave without a
+    completion is dropped: each of its completions is no shorter than a known path with no
+    more corrections (the cutoff's promise), which is all the bounds need.
 """
 
 from __future__ import annotations
@@ -86,6 +93,10 @@ class BudgetCostToGo:
         node, L, rho = _pareto(node, L, rho, np.zeros(node.size, dtype=bool))[:3]
         new = np.ones(node.size, dtype=bool)
         self.tables: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = [self._table(node, L, rho)]
+        # (point, budget, tolerance) where a point's best tolerance grows: the fewest
+        # corrections table.
+        widest = np.full(n, -np.inf)
+        steps = [_growth(widest, node, rho, 0)]
         for c in range(1, top + 1):
             fresh = np.flatnonzero(new)
             m = node[fresh]
@@ -107,10 +118,15 @@ class BudgetCostToGo:
             rho2 = np.concatenate([rho, rho_i[cand]])
             is_new = np.concatenate([np.zeros(node.size, bool), np.ones(cand.size, bool)])
             node, L, rho, new = _pareto(node2, L2a, rho2, is_new)
-            self.tables.append(self._table(node, L, rho))
             if not new.any():
                 break
+            self.tables.append(self._table(node, L, rho))
+            steps.append(_growth(widest, node[new], rho[new], c))
+        self.converged = len(self.tables) <= top
         self.size = int(sum(t[0].size for t in self.tables))
+        f_node, f_c, f_rho = (np.concatenate(col) for col in zip(*steps))
+        order = np.lexsort((f_rho, f_node))
+        self._fewest = (f_node[order], f_c[order].astype(float), f_rho[order])
         self._n = n
 
     def _table(
@@ -123,29 +139,59 @@ class BudgetCostToGo:
     def __call__(self, c: int, node: np.ndarray, residual: np.ndarray) -> np.ndarray:
         """:math:`G_c` at each ``(node, residual)`` pair; ``inf`` where no suffix serves."""
         nodes, L, rho = self.tables[min(c, len(self.tables) - 1)]
-        out = np.full(np.shape(node), np.inf)
-        if not nodes.size or not np.size(node):
-            return out
-        lo = np.searchsorted(nodes, node, side="left")
-        hi = np.searchsorted(nodes, node, side="right")
-        query = np.maximum(residual, 0.0) - self._slack
-        while True:
-            open_ = lo < hi
-            if not open_.any():
-                break
-            mid = (lo + hi) // 2
-            low = open_ & (rho[np.minimum(mid, nodes.size - 1)] < query)
-            lo = np.where(low, mid + 1, lo)
-            hi = np.where(open_ & ~low, mid, hi)
-        end = np.searchsorted(nodes, node, side="right")
-        inside = lo < end
-        out[inside] = L[lo[inside]]
-        return out
+        return _lookup(nodes, L, rho, node, residual, self._slack)
 
-    @property
-    def complete(self) -> bool:
-        """Whether the last table is the limit (no budget beyond it shortens anything)."""
-        return len(self.tables) <= self.top
+    def shortest(self, node: np.ndarray, residual: np.ndarray) -> np.ndarray:
+        """:math:`G(m, r)` over every budget (the last table), valid once :attr:`converged`."""
+        return self(len(self.tables) - 1, node, residual)
+
+    def fewest(self, node: np.ndarray, residual: np.ndarray) -> np.ndarray:
+        """The fewest corrections :math:`C(m, r)` of a completion kept by the tables (``inf``
+        where none is), valid once :attr:`converged`."""
+        return _lookup(*self._fewest, node, residual, self._slack)
+
+
+def _lookup(
+    nodes: np.ndarray,
+    cost: np.ndarray,
+    rho: np.ndarray,
+    node: np.ndarray,
+    residual: np.ndarray,
+    slack: float,
+) -> np.ndarray:
+    """The cost of the first entry at each ``node`` (entries sorted by point, then increasing
+    tolerance and cost) that tolerates ``residual`` less the slack (a bound may only err
+    low); ``inf`` where none does."""
+    out = np.full(np.shape(node), np.inf)
+    if not nodes.size or not np.size(node):
+        return out
+    lo = np.searchsorted(nodes, node, side="left")
+    end = np.searchsorted(nodes, node, side="right")
+    hi = end.copy()
+    query = np.maximum(residual, 0.0) - slack
+    while True:
+        open_ = lo < hi
+        if not open_.any():
+            break
+        mid = (lo + hi) // 2
+        low = open_ & (rho[np.minimum(mid, nodes.size - 1)] < query)
+        lo = np.where(low, mid + 1, lo)
+        hi = np.where(open_ & ~low, mid, hi)
+    inside = lo < end
+    out[inside] = cost[lo[inside]]
+    return out
+
+
+def _growth(
+    widest: np.ndarray, node: np.ndarray, rho: np.ndarray, c: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The points whose best tolerance ``rho`` raises at budget c, as (point, c, tolerance);
+    ``widest`` (the best so far per point) is raised."""
+    top = np.full(widest.size, -np.inf)
+    np.maximum.at(top, node, rho)
+    up = np.flatnonzero(top > widest)
+    widest[up] = top[up]
+    return up, np.full(up.size, c, dtype=np.int64), top[up]
 
 
 def _pareto(

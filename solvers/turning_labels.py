@@ -111,6 +111,9 @@ BEAM_WIDTH = 64
 MAX_LABELS = 2_000_000
 """Default cap on the labels the exact enumeration creates before it stops unfinished."""
 
+BUDGET_LAYERS = 2
+"""The budget table's layers, as a multiple of the most corrections of a known path."""
+
 MARGINS = (0.03,)
 """Error margins of the Problem 1 fronts flown as upper bounds (:func:`_margin_paths`)."""
 
@@ -192,9 +195,10 @@ def turning_front(
         stats.beam_seconds = time.perf_counter() - t0
     stats.upper_bound_paths = len(known.points)
     if cost_to_go:
-        _cost_to_go(instance, flight, float(known(relaxed.fewest)), stats)
         if budgets:
             _budget_cost_to_go(instance, flight, known, relaxed.fewest, stats)
+        if flight.cost_to_go is None:
+            _cost_to_go(instance, flight, float(known(relaxed.fewest)), stats)
     t0 = time.perf_counter()
     run = Enumeration(
         flight, known, relaxed, Limits(max_corrections, None, deadline, max_labels), stats
@@ -215,18 +219,20 @@ def _cost_to_go(instance: Instance, flight: Flight, cutoff: float, stats: Turnin
     the bounds use.
     """
     t0 = time.perf_counter()
-    flight.cost_to_go = CostToGo(instance, cutoff)
-    flight.corrections_to_go = CostToGo(instance, corrections=True)
-    stats.cost_to_go_suffixes = flight.cost_to_go.size + flight.corrections_to_go.size
+    length, corrections = CostToGo(instance, cutoff), CostToGo(instance, corrections=True)
+    flight.cost_to_go, flight.corrections_to_go = length, corrections
+    stats.cost_to_go_suffixes = length.size + corrections.size
     stats.cost_to_go_seconds = time.perf_counter() - t0
 
 
 def _budget_cost_to_go(
     instance: Instance, flight: Flight, known: KnownPaths, fewest: int, stats: TurningStats
 ) -> None:
-    """Give the flight the Problem 1 cost to go per correction budget. A suffix with c
-    corrections from point i lies on paths with at least ``max(k_1, c_A(i) + c)``
-    corrections (``c_A(i)``: the fewest up to and including i), so U there is its cutoff."""
+    """Give the flight the Problem 1 cost to go per correction budget, and, if its layers
+    converge within :data:`BUDGET_LAYERS` times the most corrections of a known path, G and
+    C from it. A suffix with c corrections from point i lies on paths with at least
+    ``max(k_1, c_A(i) + c)`` corrections (``c_A(i)``: the fewest up to and including i), so
+    U there is its cutoff."""
     widest = known.max_corrections()
     if widest is None:
         return
@@ -238,8 +244,12 @@ def _budget_cost_to_go(
         q = np.maximum(np.where(np.isfinite(reach), reach, 0.0) + c, fewest).astype(np.int64)
         return np.where(np.isfinite(reach), known(q), -np.inf)
 
-    flight.budget_to_go = BudgetCostToGo(instance, max(widest - 1, 0), cutoff)
-    stats.budget_suffixes = flight.budget_to_go.size
+    table = BudgetCostToGo(instance, BUDGET_LAYERS * widest, cutoff)
+    flight.budget_to_go = table
+    if table.converged:
+        flight.cost_to_go, flight.corrections_to_go = table.shortest, table.fewest
+        stats.cost_to_go_suffixes = table.size
+    stats.budget_suffixes = table.size
     stats.budget_seconds = time.perf_counter() - t0
 
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,12 +22,14 @@ from ..model import Instance, Turning
 from ..model.turning import least_excess
 from ..model.turning_flight import fly_legs
 from .budget_cost_to_go import BudgetCostToGo
-from .cost_to_go import CostToGo
 from .known_paths import KnownPaths, Point
 from .label_layers import CHUNK_ARCS
 from .status import Stop
 from .tolerance import BOUND_TOL
 from .turning_front import Relaxation, TurningStats
+
+ToGo = Callable[[np.ndarray, np.ndarray], np.ndarray]
+"""A cost to go: its value at each (point, residual) pair."""
 
 
 class Flight:
@@ -42,8 +44,8 @@ class Flight:
         self.excess = least_excess(turning)
         if self.excess:  # every leg after point m is flown from a set heading: each adds it
             self.lb = self.lb + (self.needed + 1.0) * self.excess
-        self.cost_to_go: CostToGo | None = None
-        self.corrections_to_go: CostToGo | None = None
+        self.cost_to_go: ToGo | None = None
+        self.corrections_to_go: ToGo | None = None
         self.budget_to_go: BudgetCostToGo | None = None
         self.has_end = np.zeros(n, dtype=bool)
         self.has_end[arcs.tails[arcs.heads == instance.end]] = True
