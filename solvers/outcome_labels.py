@@ -226,7 +226,8 @@ def outcome_labels(
         elementary = [f for f in target.points if len(set(f.rows)) == len(f.rows)]
         if stop is not Stop.COMPLETE:
             stats.seconds = time.perf_counter() - began
-            bound = max(Goal(goal, known + elementary, floor).best_probability(), run.open_bound)
+            # The round's own best, elementary or not, bounds what its pruning may have cut.
+            bound = max(target.best_probability(), run.open_bound)
             reason = "time limit reached" if stop is Stop.TIME_LIMIT else "label limit reached"
             kept = Goal(goal, known + elementary, floor).points
             return SearchResult(kept, stop, bound, stats, reason)

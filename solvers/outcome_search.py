@@ -189,7 +189,8 @@ def branch_and_bound(
         if stack:
             stats.seconds = time.perf_counter() - began
             kept = Goal(goal, known + elementary, floor)
-            bound = max(kept.best_probability(), max(n.p_bound for n in stack))
+            # The round's own best, elementary or not, bounds what its pruning may have cut.
+            bound = max(target.best_probability(), max(n.p_bound for n in stack))
             if stats.nodes > max_nodes:
                 return SearchResult(
                     kept.points, Stop.WORK_LIMIT, bound, stats, f"node limit {max_nodes} reached"
