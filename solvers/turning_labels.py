@@ -94,6 +94,7 @@ from .label_setting import label_front
 from .result import Result
 from .status import Stop
 from .task import Task
+from .tolerance import BOUND_TOL
 from .turning_front import (
     Relaxation,
     TurningFront,
@@ -242,7 +243,8 @@ def _budget_cost_to_go(
     def cutoff(c: np.ndarray, i: np.ndarray) -> np.ndarray:
         reach = upto[i]
         q = np.maximum(np.where(np.isfinite(reach), reach, 0.0) + c, fewest).astype(np.int64)
-        return np.where(np.isfinite(reach), known(q), -np.inf)
+        # The tolerance of the bounds, so that summation order can only keep more suffixes.
+        return np.where(np.isfinite(reach), known(q) + BOUND_TOL, -np.inf)
 
     table = BudgetCostToGo(instance, BUDGET_LAYERS * widest, cutoff)
     flight.budget_to_go = table
