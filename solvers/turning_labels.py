@@ -187,7 +187,7 @@ def turning_front(
     known = _seed(instance, turning, flight, upper_bounds, relaxation.points)
     if margins:
         t0 = time.perf_counter()
-        _margin_paths(instance, flight, known, margins, max_corrections)
+        _margin_paths(instance, flight, known, margins, relaxation.points)
         stats.margin_seconds = time.perf_counter() - t0
     if beam_width is not None:
         t0 = time.perf_counter()
@@ -260,10 +260,15 @@ def _margin_paths(
     flight: Flight,
     known: KnownPaths,
     margins: Sequence[float],
-    max_corrections: int | None,
+    relaxation: list[Point],
 ) -> None:
     """Fly, as upper bounds, the Problem 1 front's paths with every limit lowered by each
-    margin: paths that keep clear of the limits, so the turns' excess may not break them."""
+    margin: paths that keep clear of the limits, so the turns' excess may not break them.
+    Only up to the most corrections of a Problem 1 front path that does not fly (none: the
+    Problem 1 front already gave a path at every budget)."""
+    unflown = [k for k, _, rows in relaxation if not flight.rows(rows)[0]]
+    if not unflown:
+        return
     p = instance.params
     for margin in margins:
         tight = replace(
@@ -272,7 +277,7 @@ def _margin_paths(
         )  # fmt: skip
         if min(tight.alpha1, tight.alpha2, tight.beta1, tight.beta2, tight.theta) <= 0:
             continue
-        front = label_front(instance.with_params(tight), max_corrections=max_corrections)
+        front = label_front(instance.with_params(tight), max_corrections=max(unflown))
         for _, _, rows in front.points:
             ok, length = flight.rows(rows)
             if ok:
