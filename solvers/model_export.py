@@ -148,7 +148,8 @@ def export_model(
     path
         The file, ending in ``.mps`` or ``.lp`` (its format); written whole or not at all.
     formulation
-        ``"big-m"`` or ``"arc-flow"`` (default: arc-flow; big-m, the only one, for Problem 3).
+        ``"big-m"``, ``"arc-flow"`` or ``"arc-pair"`` (default: arc-flow, the model without
+        the arc-pair bounds; big-m, the only one, for Problem 3).
     objective
         ``"min-length"``, ``"min-corrections"`` or ``"weighted"``.
     budget

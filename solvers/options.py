@@ -14,7 +14,7 @@ from typing import Any
 BACKEND_NAMES = ("highs", "ortools-scip", "ortools-cpsat", "cvxpy")
 """MILP backends (:mod:`uavplan.solvers.backends`)."""
 
-FORMULATION_NAMES = ("big-m", "arc-flow")
+FORMULATION_NAMES = ("big-m", "arc-flow", "arc-pair")
 """MILP formulations (:mod:`uavplan.model.formulation`)."""
 
 STARTS = ("none", "greedy", "label", "astar", "ga")
@@ -145,8 +145,9 @@ OPTIONS: dict[str, Option] = {
         Option("progress", "called with one-line progress messages", _callable),
         Option("backend", "MILP solver", choices=BACKEND_NAMES, default="highs",
                flag="--backend"),
-        Option("formulation", "MILP formulation: big-m (the paper's) or arc-flow "
-               "(strengthened)", choices=FORMULATION_NAMES, default="arc-flow",
+        Option("formulation", "MILP formulation: big-m (the paper's), arc-flow "
+               "(strengthened) or arc-pair (arc-flow with the arc-pair relaxation's bounds)",
+               choices=FORMULATION_NAMES, default="arc-pair",
                flag="--formulation"),
         Option("start", "first incumbents: none, greedy (the method's own beam search), label "
                "(label-setting's front), astar or ga (a heuristic's paths)", choices=STARTS,

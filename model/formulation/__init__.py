@@ -1,9 +1,10 @@
 r"""The two-objective MILP of Problem 1 (the paper's Eq. 13) as solver-neutral data.
 
-Two formulations of the same problem share the arc columns and the flow rows: ``big-m``
-(:mod:`.big_m`), the paper's model with arrival-error variables, and ``arc-flow``
-(:mod:`.arc_flow`), a strengthened form that carries one residual error along the flown arcs.
-Both are exact; :func:`build_milp` builds either as a :class:`~.data.MilpData`, and every
+Three formulations of the same problem share the arc columns and the flow rows: ``big-m``
+(:mod:`.big_m`), the paper's model with arrival-error variables; ``arc-flow``
+(:mod:`.arc_flow`), a strengthened form that carries one residual error along the flown arcs;
+and ``arc-pair``, arc-flow with the bounds of the arc-pair relaxation (:mod:`.pair_bounds`).
+All are exact; :func:`build_milp` builds any of them as a :class:`~.data.MilpData`, and every
 backend in :mod:`uavplan.solvers.backends` solves the matrix it returns.
 
 Sets and data
@@ -31,6 +32,17 @@ Arc elimination (:meth:`MilpData.removable`)
     correction bound ε, an arc whose bound exceeds it can be fixed to 0 without losing any path
     that beats the incumbent or respects ε.
 
+arc-pair: arc-flow and the arc-pair bounds
+    The rows and columns of arc-flow, strengthened by the bounds of :mod:`.pair_bounds`, each
+    valid for every path the checker accepts (the proofs are there), in three parts
+    (:data:`ARC_PAIR_PARTS`):
+
+    * ``fix``: an arc on no path of the pair relaxation gets :math:`x_{ij} \le 0`;
+    * ``rows``: the (ε) row's lower end is the pair relaxation's fewest corrections, the
+      (cap) row's its shortest length (less :data:`~.data.CUTOFF_SLACK`);
+    * ``eliminate``: the per-arc bounds of arc elimination are the larger of the node bounds
+      and the pair relaxation's (:meth:`MilpData.arc_bounds`).
+
 Modelling choices
     The limits are those of the error rule (:mod:`uavplan.model.error_rule`), each loosened by
     its MILP margin, the strict limit at B included (:func:`~.rows.relaxed_limits`): the model
@@ -53,12 +65,25 @@ from ..instance import Instance
 from .arc_flow import arc_flow_rows
 from .big_m import big_m_rows
 from .data import CUTOFF_SLACK, MilpData, loosen, removable_by
+from .pair_bounds import pair_bounds
 from .rows import Rows, flow_rows
 
-FORMULATIONS = ("big-m", "arc-flow")
+FORMULATIONS = ("big-m", "arc-flow", "arc-pair")
 """Names accepted by :func:`build_milp` (and ``uavplan solve --formulation``)."""
 
-__all__ = ["CUTOFF_SLACK", "FORMULATIONS", "MilpData", "build_milp", "loosen", "removable_by"]
+ARC_PAIR_PARTS = frozenset({"fix", "rows", "eliminate"})
+"""The parts of the arc-pair bounds that ``arc-pair`` uses (module docstring); a benchmark may
+set a subset to measure each part."""
+
+__all__ = [
+    "ARC_PAIR_PARTS",
+    "CUTOFF_SLACK",
+    "FORMULATIONS",
+    "MilpData",
+    "build_milp",
+    "loosen",
+    "removable_by",
+]
 
 
 def build_milp(
@@ -71,14 +96,15 @@ def build_milp(
     instance
         The instance.
     formulation
-        ``"big-m"`` (the paper's model with arrival errors) or ``"arc-flow"`` (strengthened).
+        ``"big-m"`` (the paper's model with arrival errors), ``"arc-flow"`` (strengthened) or
+        ``"arc-pair"`` (arc-flow with the arc-pair bounds).
     failure_cap
         Model the all-fail flight of Problem 3 (big-m only; module docstring).
 
     Raises
     ------
     ValueError
-        For an unknown formulation, or a failure cap with arc-flow.
+        For an unknown formulation, or a failure cap with arc-flow or arc-pair.
     """
     if formulation not in FORMULATIONS:
         raise ValueError(
@@ -93,6 +119,9 @@ def build_milp(
     flow_rows(instance, rows)
     arc_upper = np.ones(m)
     part = _error_part(instance, formulation, rows, arc_upper, failure_cap)
+    through = None
+    if formulation == "arc-pair":
+        part, through = _pair_part(instance, part, arc_upper, ARC_PAIR_PARTS)
     not_end = np.flatnonzero(arcs.heads != instance.end)
     eps_row, length_row = _budget_rows(instance, rows, not_end, part.eps_lower, part.len_lower)
     n_cols = part.n_cols
@@ -117,7 +146,30 @@ def build_milp(
         length_row=length_row,
         row_labels=tuple(rows.labels),
         column_labels=tuple(rows.column_labels),
+        through=through,
     )
+
+
+def _pair_part(
+    instance: Instance, part: _ErrorPart, arc_upper: np.ndarray, parts: frozenset[str]
+) -> tuple[_ErrorPart, tuple[np.ndarray, np.ndarray] | None]:
+    """Apply the arc-pair bounds' ``parts`` (module docstring) to arc-flow's ``part`` and
+    ``arc_upper``; return the new part and the per-arc bounds for elimination (or ``None``)."""
+    unknown = set(parts) - ARC_PAIR_PARTS
+    if unknown:
+        raise ValueError(f"unknown arc-pair parts {sorted(unknown)}")
+    bounds = pair_bounds(instance)
+    if "fix" in parts:
+        arc_upper[~np.isfinite(bounds.corrections)] = 0.0
+    if "rows" in parts:
+        rel, tol = CUTOFF_SLACK
+        shortest = bounds.shortest * (1.0 - rel) - tol
+        part = part._replace(
+            eps_lower=max(part.eps_lower, bounds.fewest),
+            len_lower=max(part.len_lower, shortest),
+        )
+    through = (bounds.length, bounds.corrections) if "eliminate" in parts else None
+    return part, through
 
 
 class _ErrorPart(NamedTuple):

@@ -33,7 +33,7 @@ class MilpData:
     Attributes
     ----------
     formulation
-        ``"big-m"`` or ``"arc-flow"`` (see the module docstring).
+        ``"big-m"``, ``"arc-flow"`` or ``"arc-pair"`` (see the module docstring).
     length, corrections
         The two objective vectors (m; count).
     matrix
@@ -52,6 +52,10 @@ class MilpData:
     row_labels, column_labels
         What each block of rows and of columns stands for, in order (see
         :class:`~.rows.Label`; :mod:`.names` makes the names of model files from them).
+    through
+        arc-pair: (length, corrections) lower bounds of any path through each arc from the
+        arc-pair relaxation (:mod:`.pair_bounds`), which :meth:`arc_bounds` joins to the node
+        bounds; otherwise ``None``.
     """
 
     formulation: str
@@ -73,6 +77,7 @@ class MilpData:
     length_row: int
     row_labels: tuple[Label, ...] = ()
     column_labels: tuple[Label, ...] = ()
+    through: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def n_arcs(self) -> int:
@@ -144,7 +149,7 @@ class MilpData:
 
         :math:`\ell^A_i + d_{ij} + \ell^B_j` and :math:`c^A_i + [j \ne B] + c^B_j`, from the
         shortest-path and breadth-first bounds from A and to B (errors ignored); ``inf`` for
-        an arc on no A-B path.
+        an arc on no A-B path. With :attr:`through` (arc-pair), the larger of those and its.
         """
         arcs = instance.arcs
         t, h = self.arc_tail, self.arc_head
@@ -152,6 +157,9 @@ class MilpData:
         corrections = (
             arcs.corrections_from_start[t] + (h != instance.end) + arcs.corrections_to_end[h]
         )
+        if self.through is not None:
+            length = np.maximum(length, self.through[0])
+            corrections = np.maximum(corrections, self.through[1])
         return length, corrections
 
     def removable(

@@ -20,7 +20,10 @@ LP solver
     For the arc-flow formulation the MIP's LPs are solved by the interior-point method
     (``mip_lp_solver = "ipm"``): on data set 1 the fewest-corrections solve, nearly all root
     LP, takes 15.8 s instead of 23.6 s with the dual simplex (whole front 23.7 s against 33.1 s,
-    same run conditions). The big-M form keeps HiGHS's default, which it was measured with.
+    same run conditions). The big-M form keeps HiGHS's default, which it was measured with, and
+    so does arc-pair, whose solves after its arc elimination are small: the dual simplex
+    certifies data set 1's front in 3.3 s against 4.4 s with the interior-point method
+    (``benchmarks/milp_bounds.py``). :data:`MIP_LP_SOLVER` holds the choice.
 
 Progress
     ``cbMipImprovingSolution`` and ``cbMipLogging`` forward one line per new incumbent and per
@@ -54,6 +57,9 @@ OPTIONS = {
     "random_seed": 0,
     "threads": 1,
 }
+
+MIP_LP_SOLVER = {"arc-flow": "ipm"}
+"""HiGHS's ``mip_lp_solver`` per formulation (module docstring); the others keep its default."""
 
 
 @contextlib.contextmanager
@@ -89,8 +95,9 @@ class HighsBackend(Backend):
             self.highs = highspy.Highs()
         for key, value in OPTIONS.items():
             self.highs.setOptionValue(key, value)
-        if data.formulation == "arc-flow":
-            self.highs.setOptionValue("mip_lp_solver", "ipm")
+        lp_solver = MIP_LP_SOLVER.get(data.formulation)
+        if lp_solver is not None:
+            self.highs.setOptionValue("mip_lp_solver", lp_solver)
         self._pass_model()
         if progress is not None:
             self.highs.cbMipImprovingSolution.subscribe(self._on_event)

@@ -22,8 +22,8 @@ def row_entries(matrix, r):
 
 
 def test_the_formulations():
-    """The formulations build_milp knows: big-m and arc-flow, in that order."""
-    assert FORMULATIONS == ("big-m", "arc-flow")
+    """The formulations build_milp knows: big-m, arc-flow and arc-pair, in that order."""
+    assert FORMULATIONS == ("big-m", "arc-flow", "arc-pair")
 
 
 def test_bad_arguments(five):
