@@ -4,7 +4,18 @@ Drivers
     * ``pareto`` -- the ε-constraint method: :math:`k_{min}` = fewest corrections,
       :math:`L^*` = shortest length at any count, then for :math:`k = k_{min}, k_{min}+1, \dots`
       the shortest path with at most k corrections, until it reaches :math:`L^*`; a k whose
-      length does not beat k - 1 is not a front point.
+      length does not beat k - 1 is not a front point. With :data:`SHORTEST_FIRST` off (the
+      default), :math:`L^*` waits for the sweep's first stall, a k whose length equals k - 1's:
+      the shortest-length solve then starts from the sweep's incumbents, and against the last
+      front point as a cutoff its arc elimination leaves few arcs (200 km instance, arc-pair:
+      37 of 128 749 arcs, against 2 787 with the greedy path's cutoff). If it finds a shorter
+      path, the sweep goes on to it. Either order gives the same front: each point is the
+      proved shortest at its k, and the sweep stops only at a proved :math:`L^*`.
+      Where the model bounds the corrections from below (the lower end of its (ε) row,
+      :mod:`uavplan.model.formulation`) and an incumbent meets that bound, the bound proves
+      :math:`k_{min}` and the fewest-corrections solve is skipped; with arc-pair, whose bound
+      is tight on the data sets, the sweep starts at the bound (a probe), and only if no path
+      meets it does the fewest-corrections solve run.
     * ``min-corrections`` and ``min-length`` -- the two lexicographic orders: fewest
       corrections then shortest, and shortest then fewest corrections (a second stage under an
       ε bound or a length cap set to the first stage's optimum).
@@ -32,6 +43,10 @@ from .result import FrontPoint, Result
 from .status import Status, point_status
 from .task import Task
 from .tolerance import same_length
+
+SHORTEST_FIRST = False
+"""Whether ``pareto`` solves the shortest length before the sweep (the order before) rather
+than at the sweep's first stall (module docstring); a benchmark may set it to compare."""
 
 
 class _Drive:
@@ -110,6 +125,8 @@ def milp_front(
     if objective == "weighted":
         assert preference is not None
         return _weighted(drive, preference)
+    if objective == "pareto" and not SHORTEST_FIRST:
+        return _sweep(drive)
     first, _, status = run.minimise("corrections", CORRECTIONS)
     if status is Status.INFEASIBLE:
         return drive.infeasible()
@@ -174,6 +191,110 @@ def _min_length(drive: _Drive, shortest: CheckReport, short_bound: float) -> Res
         Status.TIME_LIMIT,
         "time limit reached before the fewest corrections at the shortest length were proved",
     )
+
+
+def _fewest(drive: _Drive) -> tuple[int | None, Result | None]:
+    """Where the sweep starts: the model's own lower bound on the corrections when an
+    incumbent meets it or (arc-pair) a probe may; else the fewest-corrections solve's optimum.
+    Returns (k, None), (None, the result) when that solve ends the run, or (None, None) to
+    probe at :func:`_model_fewest`."""
+    run = drive.run
+    lb = _model_fewest(run)
+    inc = run.best(CORRECTIONS, math.inf, math.inf)
+    if lb is not None and inc is not None and inc.corrections < lb:
+        raise RuntimeError(
+            f"the checked path {list(inc.path)} makes {inc.corrections} corrections, fewer than "
+            f"the model's lower bound {lb}: the bound is wrong"
+        )
+    if lb is not None and inc is not None and inc.corrections == lb:
+        run.say(f"  the incumbent's {lb} corrections meet the model's lower bound: the fewest")
+        return lb, None
+    if lb is not None and run.formulation == "arc-pair":
+        return None, None
+    first, _, status = run.minimise("corrections", CORRECTIONS)
+    if status is Status.INFEASIBLE:
+        return None, drive.infeasible()
+    if status is not Status.OPTIMAL:
+        return None, drive.done(
+            [drive.point(first, False, drive.chain)] if first is not None else [],
+            Status.TIME_LIMIT,
+            "time limit reached before the fewest corrections were proved",
+        )
+    assert first is not None
+    return first.corrections, None
+
+
+def _model_fewest(run: MilpRun) -> int | None:
+    """The lower end of the model's (ε) row, if it has one (arc-flow, arc-pair)."""
+    lower = float(run.data.row_lower[run.data.eps_row])
+    return math.ceil(lower - 1e-9) if math.isfinite(lower) and lower > 0 else None
+
+
+def _sweep(drive: _Drive) -> Result:
+    """The ε-constraint sweep from the fewest corrections (or, arc-pair, from a probe at the
+    model's lower bound on them), the shortest-length solve postponed to the first stall
+    (module docstring)."""
+    run = drive.run
+    k, ended = _fewest(drive)
+    if ended is not None:
+        return ended
+    probing = k is None
+    if k is None:
+        k = _model_fewest(run)
+        assert k is not None
+    points: list[FrontPoint] = []
+    shortest: float | None = None
+    while True:
+        p, bound, status = run.minimise("length", LENGTH, max_corrections=k)
+        if probing and status is Status.INFEASIBLE:
+            # no path meets the bound: the fewest-corrections solve finds where to start
+            probing = False
+            first, _, status = run.minimise("corrections", CORRECTIONS)
+            if status is Status.INFEASIBLE:
+                return drive.infeasible()
+            if status is not Status.OPTIMAL or first is None:
+                return drive.done(
+                    [drive.point(first, False, drive.chain)] if first is not None else [],
+                    Status.TIME_LIMIT,
+                    "time limit reached before the fewest corrections were proved",
+                )
+            k = first.corrections
+            continue
+        probing = False
+        if p is None:
+            return drive.done(
+                points, Status.TIME_LIMIT, f"time limit reached at {k} corrections, no path"
+            )
+        if status is not Status.OPTIMAL:
+            fp = drive.point(p, False, bound)
+            if not points or fp.length < points[-1].length:
+                points.append(fp)
+            return drive.done(
+                points,
+                Status.TIME_LIMIT,
+                f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
+                "before it are proved",
+            )
+        fp = drive.point(p, True, bound)
+        better = not points or (
+            fp.length < points[-1].length and not same_length(fp.length, points[-1].length)
+        )
+        if better:
+            points.append(fp)
+        if shortest is None and not better:
+            # a stall: does any path, with any number of corrections, beat the last point?
+            s, _, status = run.minimise("length", LENGTH)
+            if status is not Status.OPTIMAL or s is None:
+                return drive.done(
+                    points,
+                    Status.TIME_LIMIT,
+                    "time limit reached proving that no path is shorter than the last point; "
+                    "the points found are proved",
+                )
+            shortest = s.length
+        if shortest is not None and same_length(points[-1].length, shortest):
+            return drive.done(points, Status.OPTIMAL)
+        k += 1
 
 
 def _pareto(drive: _Drive, k_min: int, shortest: CheckReport) -> Result:

@@ -9,7 +9,8 @@ Incumbents (warm starts and bounds)
 
     * ``cutoff`` -- ask only for strictly better solutions: objective cutoff just below the
       incumbent (by half of 1e-9 relative + 1e-6 m, or by one correction), and arcs eliminated
-      by the bounds of :meth:`MilpData.removable` against it. An ``infeasible`` answer proves
+      by the bounds of :meth:`MilpData.removable` against it; with no incumbent within a
+      solve's ε bound or length cap, against those alone. An ``infeasible`` answer proves
       the incumbent optimal. No MIP start is passed (it would violate the cutoff).
     * ``hint`` -- the incumbent as a MIP start (where the backend takes one,
       :attr:`~uavplan.solvers.backends.base.Backend.takes_start`) with a cutoff just above its
@@ -246,6 +247,9 @@ class MilpRun:
                 if self.backend.takes_start:
                     start = self.data.solution(self.instance, inc.path)
             fixed = self._eliminate(weights, cutoff, max_corrections, max_length)
+        elif self.warm != "off" and (math.isfinite(max_corrections) or math.isfinite(max_length)):
+            # no incumbent within the bounds, but the bounds alone still rule arcs out
+            fixed = removable_by(self.bounds, max_length, max_corrections)
         left = self.deadline - time.perf_counter()
         request = SolveRequest(
             weights=weights,

@@ -342,9 +342,13 @@ CASES: list[Case] = [
          "uavplan: error: grid.toml: instances[1].generate.area_km: expected a positive number",
          _grid("methods = [\"label\"]\n\n[[instances]]\ngenerate = { area_km = \"20\" }\n")),
     # interrupts
-    Case("Ctrl-C during solve --method milp", ["solve", "dataset1", "--method", "milp"], 130,
+    # arc-flow: its fewest-corrections solve runs long enough to be interrupted (arc-pair's
+    # whole front takes about 2 s and may end first)
+    Case("Ctrl-C during solve --method milp", ["solve", "dataset1", "--method", "milp",
+         "--formulation", "arc-flow"], 130,
          "uavplan: interrupted by SIGINT", interrupt=(signal.SIGINT, "min corrections")),
-    Case("SIGTERM during solve --method milp", ["solve", "dataset1", "--method", "milp"], 143,
+    Case("SIGTERM during solve --method milp", ["solve", "dataset1", "--method", "milp",
+         "--formulation", "arc-flow"], 143,
          "uavplan: interrupted by SIGTERM", interrupt=(signal.SIGTERM, "min corrections")),
     Case("Ctrl-C during bench", ["bench", "grid.toml", "-o", "out.csv", "--workers", "1"], 130,
          "uavplan: interrupted by SIGINT", _grid(SLOW_GRID),

@@ -264,14 +264,17 @@ def test_no_bar_when_stderr_is_not_a_terminal(run_cli):
 
 
 def test_the_milp_says_it_has_started_before_the_solver_runs(run_cli):
-    """The MILP's first progress line, printed before HiGHS starts, names the solve and the
-    model's size; HiGHS's own lines and the outcome follow."""
+    """The MILP's first solve line, printed before HiGHS starts, names the solve and the
+    model's size; HiGHS's own lines and the outcome follow. (On data set 2 the greedy path
+    meets arc-pair's bound on the corrections, which a line says first, so the first solve
+    is the shortest path with that many.)"""
     ran = run_cli("solve", "dataset2", "--method", "milp", "--json")
     lines = ran.err.splitlines()
+    assert lines[0] == "  the incumbent's 12 corrections meet the model's lower bound: the fewest"
     assert re.fullmatch(
-        r"  highs \(arc-flow\) min corrections: started, \d+ columns, \d+ rows(, \d+ arcs "
-        r"fixed to 0)?",
-        lines[0],
+        r"  highs \(arc-pair\) min length <= 12 corrections: started, \d+ columns, \d+ rows"
+        r"(, \d+ arcs fixed to 0)?",
+        lines[1],
     )
     assert sum(": started, " in line for line in lines) == len(ran.json()["stats"]["solves"])
 
