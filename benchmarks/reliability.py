@@ -8,17 +8,22 @@ says whether the answer (corrections, exact probability, length of every point) 
 first method's. Rows:
 
 * ``prob1``: the probability-1 front, by label-setting with a second residual, by the
-  branch and bound with probability floor 1 (no budget) and by the all-fail big-M MILP on
-  HiGHS (``--prob1-methods`` chooses);
-* ``max-probability``: at the Problem 1 minimum budget, by the branch and bound and by listing
-  every path within the budget; then by the branch and bound alone at every budget up to the
-  cheapest probability-1 budget (``--per-budget``);
+  label-setting over outcome distributions and the branch and bound with probability floor 1
+  (no budget) and by the all-fail big-M MILP on HiGHS (``--prob1-methods`` chooses);
+* ``max-probability``: at the Problem 1 minimum budget, by the label-setting over outcome
+  distributions, the branch and bound and by listing every path within the budget; then by
+  the branch and bound alone at every budget up to the cheapest probability-1 budget
+  (``--per-budget``);
 * ``tradeoff``: the complete (probability, corrections, length) front within the cheapest
-  probability-1 budget, by the branch and bound (and by the listing where ``--enumerate-tradeoff``
-  asks for it; it stops at its path limit on these data sets).
+  probability-1 budget, by the label-setting over outcome distributions and the branch and
+  bound (and by the listing where ``--enumerate-tradeoff`` asks for it; it stops at its path
+  limit on these data sets).
+
+``benchmarks/reliability_speed.py`` measures these methods against the code before the
+label-setting over outcome distributions and the branch and bound's dominance.
 
     .venv/bin/python benchmarks/reliability.py [--instances dataset1 dataset2]
-        [--prob1-methods label bnb milp] [--objectives prob1 max-probability tradeoff]
+        [--prob1-methods label outcome-label bnb milp] [--objectives prob1 max-probability tradeoff]
         [--repeat 3] [--per-budget] [--time-limit 1800] [--csv FILE]
 """
 
@@ -86,7 +91,9 @@ def main() -> None:
         "--per-budget", action="store_true", help="max-probability at every budget up to certainty"
     )
     parser.add_argument("--enumerate-tradeoff", action="store_true")
-    parser.add_argument("--prob1-methods", nargs="+", default=["label", "bnb", "milp"])
+    parser.add_argument(
+        "--prob1-methods", nargs="+", default=["label", "outcome-label", "bnb", "milp"]
+    )
     parser.add_argument("--objectives", nargs="+", default=["prob1", "max-probability", "tradeoff"])
     parser.add_argument("--time-limit", type=float, default=1800.0, help="per run (s)")
     parser.add_argument("--csv", help="also write the table to this CSV file")
@@ -115,8 +122,13 @@ def main() -> None:
     for name in args.instances:
         plan = [
             ("prob1", args.prob1_methods),
-            ("max-probability", ["bnb", "enumerate"]),
-            ("tradeoff", ["bnb", "enumerate"] if args.enumerate_tradeoff else ["bnb"]),
+            ("max-probability", ["outcome-label", "bnb", "enumerate"]),
+            (
+                "tradeoff",
+                ["outcome-label", "bnb", "enumerate"]
+                if args.enumerate_tradeoff
+                else ["outcome-label", "bnb"],
+            ),
         ]
         plan = [(objective, methods) for objective, methods in plan if objective in args.objectives]
         outs: dict[tuple[str, str], dict[str, Any]] = {}
