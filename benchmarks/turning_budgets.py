@@ -12,34 +12,37 @@ relative).
     .venv/bin/python benchmarks/turning_budgets.py [--instances gen:400:7 ...]
         [--max-labels 2000000] [--csv FILE]
 
-Measured with the defaults and with ``--instances gen:200:7 gen:200:8 gen:300:7 gen:400:9``
-(x86_64, 2 cores shared with other work, so times are noisy; Python 3.11.7, numpy 2.4.6;
-one run each; the old route stops at its label limit after the layer that passes it):
+Measured with ``--instances gen:400:7 gen:400:8 gen:700:7 gen:1000:7 gen:200:7 gen:200:8
+gen:300:7 gen:400:9`` (x86_64, 2 cores shared with other work, so times are noisy; Python
+3.11.7, numpy 2.4.6; one run; the old route stops at its label limit after the layer that
+passes it):
 
 | instance | points | route | status | front | labels | total (s) | peak (MiB) | old/new | same |
 | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
-| 400 km, seed 7 | 9 778 | old | feasible (label limit) | 38-40 | 2 262 920 | 118.5 | 764 | | |
-| 400 km, seed 7 | 9 778 | new | optimal | 36-40 | 15 380 | 2.77 | 254 | 42.7 | — |
-| 400 km, seed 8 | 9 778 | old | feasible (label limit) | 36-41 | 2 172 130 | 108.1 | 550 | | |
-| 400 km, seed 8 | 9 778 | new | optimal | 36-41 | 335 | 2.89 | 249 | 37.3 | — |
-| 700 km, seed 7 | 29 941 | old | feasible (label limit) | 63-72 | 2 170 746 | 129.6 | 827 | | |
-| 700 km, seed 7 | 29 941 | new | optimal | 63-72 | 1 005 | 11.4 | 482 | 11.4 | — |
-| 1000 km, seed 7 | 61 102 | old | feasible (label limit) | 95-105 | 6 920 712 | 235.9 | 1 422 | | |
-| 1000 km, seed 7 | 61 102 | new | optimal | 92-105 | 9 940 | 36.1 | 842 | 6.53 | — |
-| 200 km, seed 7 | 2 446 | old | optimal | 17-19 | 166 | 1.46 | 153 | | |
-| 200 km, seed 7 | 2 446 | new | optimal | 17-19 | 125 | 0.72 | 165 | 2.04 | yes |
-| 200 km, seed 8 | 2 446 | old | optimal | 17-20 | 981 | 1.01 | 154 | | |
-| 200 km, seed 8 | 2 446 | new | optimal | 17-20 | 90 | 0.90 | 164 | 1.12 | yes |
-| 300 km, seed 7 | 5 501 | old | optimal | 27-29 | 248 | 1.73 | 181 | | |
-| 300 km, seed 7 | 5 501 | new | optimal | 27-29 | 86 | 1.29 | 202 | 1.34 | yes |
-| 400 km, seed 9 | 9 778 | old | optimal | 36-40 | 10 106 | 3.43 | 219 | | |
-| 400 km, seed 9 | 9 778 | new | optimal | 36-40 | 319 | 2.33 | 253 | 1.47 | yes |
+| 400 km, seed 7 | 9 778 | old | feasible (label limit) | 38-40 | 2 262 920 | 126.9 | 769 | | |
+| 400 km, seed 7 | 9 778 | new | optimal | 36-40 | 15 380 | 3.40 | 254 | 37.3 | — |
+| 400 km, seed 8 | 9 778 | old | feasible (label limit) | 36-41 | 2 172 130 | 103.5 | 566 | | |
+| 400 km, seed 8 | 9 778 | new | optimal | 36-41 | 335 | 1.16 | 219 | 89.4 | — |
+| 700 km, seed 7 | 29 941 | old | feasible (label limit) | 63-72 | 2 170 746 | 79.8 | 837 | | |
+| 700 km, seed 7 | 29 941 | new | optimal | 63-72 | 1 005 | 4.59 | 401 | 17.4 | — |
+| 1000 km, seed 7 | 61 102 | old | feasible (label limit) | 95-105 | 6 920 712 | 180.4 | 1 422 | | |
+| 1000 km, seed 7 | 61 102 | new | optimal | 92-105 | 9 940 | 34.8 | 847 | 5.19 | — |
+| 200 km, seed 7 | 2 446 | old | optimal | 17-19 | 166 | 0.92 | 153 | | |
+| 200 km, seed 7 | 2 446 | new | optimal | 17-19 | 125 | 0.64 | 153 | 1.44 | yes |
+| 200 km, seed 8 | 2 446 | old | optimal | 17-20 | 981 | 0.87 | 154 | | |
+| 200 km, seed 8 | 2 446 | new | optimal | 17-20 | 90 | 0.59 | 154 | 1.48 | yes |
+| 300 km, seed 7 | 5 501 | old | optimal | 27-29 | 248 | 1.48 | 181 | | |
+| 300 km, seed 7 | 5 501 | new | optimal | 27-29 | 86 | 0.75 | 181 | 1.97 | yes |
+| 400 km, seed 9 | 9 778 | old | optimal | 36-40 | 10 106 | 2.86 | 219 | | |
+| 400 km, seed 9 | 9 778 | new | optimal | 36-40 | 319 | 1.22 | 219 | 2.35 | yes |
 
-The 1000 km instance's 36 s are the Problem 1 relaxation (13.8 s), the margin paths (12.4 s,
-a second Problem 1 front on new candidate arcs), the budget tables (8.2 s) and the search
-(1.3 s). Where the old route stopped, its front is that of the best paths it knew: at 400 km
-seed 8 its 41-correction point (415 567.187 m) is longer than the proved one (415 529.460
-m), and at 400 km seed 7 and 1000 km it has no point at 36-37 and 92-94 corrections.
+The 1000 km instance's 35 s are the Problem 1 relaxation (12.8 s), the margin paths (12.4 s:
+a second Problem 1 front, on candidate arcs built again, because the Problem 1 paths at 92-94
+corrections do not fly), the budget tables (8.2 s) and the search (1.0 s); elsewhere every
+Problem 1 front path flies, or nearly, and the margin front costs little or nothing. Where
+the old route stopped, its front is that of the best paths it knew: at 400 km seed 8 its
+41-correction point (415 567.187 m) is longer than the proved one (415 529.460 m), and at
+400 km seed 7 and 1000 km it has no point at 36-37 and 92-94 corrections.
 """
 
 from __future__ import annotations
