@@ -40,7 +40,7 @@ def test_a_certificate_holds_the_instance_the_software_and_the_solve(tmp_path, d
     assert doc["software"]["uavplan"] == uavplan.__version__
     solve = doc["solve"]
     assert (solve["problem"], solve["method"], solve["objective"]) == (1, "milp", "pareto")
-    assert (solve["backend"], solve["formulation"]) == ("highs", "arc-flow")
+    assert (solve["backend"], solve["formulation"]) == ("highs", "arc-pair")
     assert solve["started"] <= solve["finished"] and solve["runtime_s"] == result.runtime
     assert doc["status"] == result.status.value
 

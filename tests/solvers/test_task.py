@@ -65,7 +65,7 @@ def test_defaults_are_filled_for_the_options_a_method_takes():
     assert (t.problem, t.method, t.objective) == (1, "label", "pareto")
     assert t["start"] == "greedy" and list(t["incumbents"]) == [] and t["backend"] is None
     milp = make_task(method="milp")
-    assert (milp["backend"], milp["formulation"], milp["warm"]) == ("highs", "arc-flow", "cutoff")
+    assert (milp["backend"], milp["formulation"], milp["warm"]) == ("highs", "arc-pair", "cutoff")
     ga = make_task(method="ga")
     assert (ga.objective, ga["preference"], ga["generations"], ga["seed"]) == (
         "weighted",

@@ -129,8 +129,10 @@ def interrupt(proc, signum, marker):
 @pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
 def test_an_interrupted_milp_ends_with_one_line(tmp_path, signum, code):
     """SIGINT or SIGTERM while HiGHS solves ends with 128 + the signal and one line, no
-    traceback, and no figure or temporary file left."""
-    proc = start(["solve", "dataset1", "--method", "milp", "--plot", "f.png"], tmp_path)
+    traceback, and no figure or temporary file left. (arc-flow: its fewest-corrections solve
+    runs long enough to be interrupted; arc-pair's whole front may end first.)"""
+    args = ["solve", "dataset1", "--method", "milp", "--formulation", "arc-flow", "--plot", "f.png"]
+    proc = start(args, tmp_path)
     got, out, err = interrupt(proc, signum, "min corrections")
     name = signal.Signals(signum).name
     assert (got, out) == (code, "")
