@@ -89,8 +89,10 @@ def test_lexicographic_objectives(seed):
 
 
 def test_a_time_limit_is_reported_and_claims_no_optimum(dataset1):
-    """A MILP stopped by its time limit says so; its points are feasible and unproved."""
-    result = solve(dataset1, method="milp", time_limit=1.0)
+    """A MILP stopped by its time limit says so; its points are feasible and unproved.
+    (arc-flow, whose fewest-corrections solve takes far longer than the limit: arc-pair may
+    prove the whole front within it.)"""
+    result = solve(dataset1, method="milp", formulation="arc-flow", time_limit=1.0)
     assert result.status is Status.TIME_LIMIT and "time limit" in result.reason
     assert result.front, "a greedy incumbent is always there to report"
     for p in result.front:

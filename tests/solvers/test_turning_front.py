@@ -174,8 +174,9 @@ def test_a_route_handed_a_path_that_does_not_fly_is_a_bug():
 # is lost in the move.
 @pytest.mark.parametrize("problem", [1, 2])
 def test_certify_cut_short_claims_one_proof_only(dataset1, problem):
-    """When the MILP runs out of time in certify, the front is label's, proved by label alone."""
-    res = solve(dataset1, "certify", time_limit=2.0, problem=problem)
+    """When the MILP runs out of time in certify, the front is label's, proved by label alone.
+    (arc-flow: with arc-pair the MILP may prove either front within the limit.)"""
+    res = solve(dataset1, "certify", time_limit=2.0, problem=problem, formulation="arc-flow")
     assert res.status is Status.TIME_LIMIT and res.method == "label"
     assert "proved by label alone" in res.reason
     assert res.front and all(res.proved_by(p) == ["label"] for p in res.front)

@@ -128,8 +128,12 @@ def test_no_path_exits_1_with_the_reason(run_cli):
 
 
 def test_a_time_limited_milp_prints_strict_json(run_cli):
-    """A MILP stopped by its time limit prints standard JSON (null for a missing value)."""
-    ran = run_cli("solve", "--method", "milp", "--time-limit", "1", "--json", "--quiet")
+    """A MILP stopped by its time limit prints standard JSON (null for a missing value).
+    (arc-flow: arc-pair may prove the whole front within the limit.)"""
+    ran = run_cli(
+        "solve", "--method", "milp", "--formulation", "arc-flow", "--time-limit", "1", "--json",
+        "--quiet",
+    )  # fmt: skip
     data = ran.json()
     assert data["status"] == "time_limit" and "time limit" in data["reason"]
     assert ran.code == (0 if data["front"] else 1)
