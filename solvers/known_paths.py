@@ -38,6 +38,10 @@ class KnownPaths:
             return np.full(np.shape(idx), np.inf)
         return np.where(idx >= 0, self._L[np.maximum(idx, 0)], np.inf)
 
+    def corrections(self) -> np.ndarray:
+        """The corrections of the known paths, each once, in increasing order."""
+        return np.unique(self._k)
+
     def max_corrections(self) -> int | None:
         """The most corrections of a known path (``None``: none known)."""
         return int(self._k[-1]) if self._k.size else None

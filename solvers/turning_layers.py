@@ -253,16 +253,25 @@ class Enumeration:
     ) -> np.ndarray:
         """Whether some completion budget c could still pay for each arrival (the test of
         :mod:`.budget_cost_to_go`): ``L`` plus the budget's cost to go (and ``ahead``, every
-        budget's bound) below U at ``k + 1 + c`` corrections."""
+        budget's bound) below U at ``k + 1 + c`` corrections.
+
+        U is a step function of the budget and :math:`G_c` does not grow with c, so only the
+        last c before each step needs testing: ``c = q - k - 2`` for each budget q of a known
+        path (U is then U(q - 1), as for every c since the step before). The c beyond the
+        last one tested are covered at once by G, every budget's bound, and U there."""
         flight, known, fewest = self.flight, self.known, self.relaxed.fewest
         table = flight.budget_to_go
         assert table is not None and flight.corrections_to_go is not None
         need = np.maximum(flight.corrections_to_go(head, residual), flight.needed[head])
-        widest = known.max_corrections()
-        top = min(table.top, len(table.tables) - 1, widest - k - 1 if widest is not None else -1)
         alive = np.zeros(head.size, dtype=bool)
         low = int(need.min()) if head.size else 0
-        for c in range(max(low, 0), top + 1):
+        top = math.inf if table.converged else table.top
+        tested = low - 1
+        for q in known.corrections().tolist():
+            c = q - k - 2
+            if c < max(low, 0) or c > top:
+                continue
+            tested = c
             sel = np.flatnonzero(~alive & (need <= c))
             if not sel.size:
                 continue
@@ -272,7 +281,7 @@ class Enumeration:
             cap = known(max(k + 1 + c, fewest))
             alive[sel] = L[sel] + np.maximum(ahead[sel], togo) < cap + BOUND_TOL
         rest = np.flatnonzero(~alive)
-        q = np.maximum(np.maximum(k + 1 + need[rest], k + 2 + top), fewest)
+        q = np.maximum(np.maximum(k + 1 + need[rest], k + 2 + tested), fewest)
         alive[rest] = L[rest] + ahead[rest] < known(q) + BOUND_TOL
         return alive
 
