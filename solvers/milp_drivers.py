@@ -98,7 +98,7 @@ def milp_front(
     objective: str,
     *,
     backend: str = "highs",
-    formulation: str = "arc-flow",
+    formulation: str = "arc-pair",
     start: str = "greedy",
     warm: str = "cutoff",
     preference: float | None = None,

@@ -165,7 +165,7 @@ def milp_turning_front(
     turning: Turning,
     *,
     backend: str = "highs",
-    formulation: str = "arc-flow",
+    formulation: str = "arc-pair",
     max_corrections: int | None = None,
     time_limit: float | None = None,
     max_sequences: int = MAX_SEQUENCES,

@@ -57,7 +57,8 @@ def test_time_limit_gives_time_limit_and_a_valid_bound(dataset1, backend):
     )
     assert s.status is Status.TIME_LIMIT
     assert s.bound <= KNOWN_FRONTS["dataset1"][0][1] * (1 + 1e-9)
-    r = milp_front(dataset1, "pareto", backend=backend, time_limit=1.0)
+    # arc-flow: arc-pair, the default, can prove the front within the limit
+    r = milp_front(dataset1, "pareto", backend=backend, formulation="arc-flow", time_limit=1.0)
     assert r.status is Status.TIME_LIMIT
     assert all(p.bound <= p.length and p.status is Status.FEASIBLE for p in r.front)
 
