@@ -68,8 +68,9 @@ Elementarity (decremental state-space relaxation)
 
 Independence
     The branch and bound (:mod:`uavplan.solvers.outcome_search`) shares with this module the
-    error rule, the Problem 1 cost to go, the goal's covering rule and :func:`covers` (tested
-    on its own against every down-set); the search order (layers here, depth first there),
+    error rule, the Problem 1 cost to go (held with the arrays both read in
+    :class:`OutcomeNetwork`), the goal's covering rule and :func:`covers` (tested on its own
+    against every down-set); the search order (layers here, depth first there),
     the mass arithmetic (integers here, fractions there), the distributions' propagation, the
     bounds' code and the elementarity rounds are written apart. Every returned path goes
     through the checker, whose own exact propagation must give the same rational.
@@ -157,8 +158,9 @@ def covers(
     return True
 
 
-class _Net:
-    """The arrays and bounds the search reads, built once per instance."""
+class OutcomeNetwork:
+    """The arrays and bounds an outcome search reads, built once per instance: this module's
+    and the branch and bound's (:mod:`.outcome_search`)."""
 
     def __init__(self, instance: Instance, reliability: Reliability) -> None:
         arcs, rule = instance.arcs, instance.rule
@@ -168,8 +170,8 @@ class _Net:
         self.vlim, self.hlim = rule.v_limit, rule.h_limit
         self.end = instance.end
         self.chancy = (instance.unreliable & reliability.can_fail).tolist()
-        p = reliability.exact_success
-        self.a, self.b = p.numerator, p.denominator
+        self.p = reliability.exact_success
+        self.a, self.b = self.p.numerator, self.p.denominator
         self.cap = reliability.cap
         self.C = CostToGo(instance, corrections=True)
         self.G = CostToGo(instance)
@@ -209,7 +211,7 @@ def outcome_labels(
     """
     began = time.perf_counter()
     deadline = began + (math.inf if time_limit is None else time_limit)
-    net = _Net(instance, reliability)
+    net = OutcomeNetwork(instance, reliability)
     budget = instance.n if budget is None else budget
     known = [f for f in incumbents if f.corrections <= budget]
     stats = LabelCounts()
@@ -246,7 +248,7 @@ class _Round:
 
     def __init__(
         self,
-        net: _Net,
+        net: OutcomeNetwork,
         budget: int,
         target: Goal,
         critical: dict[int, int],

@@ -79,30 +79,12 @@ from fractions import Fraction
 import numpy as np
 
 from ..model import Instance, Reliability
-from .cost_to_go import CostToGo
-from .outcome_labels import covers
+from .outcome_labels import OutcomeNetwork, covers
 from .probability_goal import LENGTH_TOL, SCREEN, Found, Goal, SearchResult, SearchStats
 from .status import Stop
 
 MAX_NODES = 5_000_000
 """Default node limit of one search."""
-
-
-class _Network:
-    """Per-point and per-arc arrays of the search, and the backward bounds."""
-
-    def __init__(self, instance: Instance, reliability: Reliability) -> None:
-        arcs, rule = instance.arcs, instance.rule
-        self.instance, self.rule = instance, rule
-        self.indptr, self.heads, self.lengths = arcs.indptr, arcs.heads, arcs.lengths
-        self.vertical = rule.vertical
-        self.vlim, self.hlim = rule.v_limit, rule.h_limit
-        self.end = instance.end
-        self.chancy = instance.unreliable & reliability.can_fail
-        self.p = reliability.exact_success
-        self.cap = reliability.cap
-        self.C = CostToGo(instance, corrections=True)
-        self.G = CostToGo(instance)
 
 
 @dataclass
@@ -175,7 +157,7 @@ def branch_and_bound(
     """
     began = time.perf_counter()
     deadline = began + (math.inf if time_limit is None else time_limit)
-    net = _Network(instance, reliability)
+    net = OutcomeNetwork(instance, reliability)
     budget = instance.n if budget is None else budget
     known = [f for f in incumbents if f.corrections <= budget]
     stats = SearchStats()
@@ -210,7 +192,7 @@ class _Search:
 
     def __init__(
         self,
-        net: _Network,
+        net: OutcomeNetwork,
         budget: int,
         target: Goal,
         stats: SearchStats,
@@ -287,7 +269,7 @@ class _Masses:
 class _Expansion:
     """The arcs out of one node and every state flown along each: the errors on arrival."""
 
-    def __init__(self, net: _Network, node: _Node) -> None:
+    def __init__(self, net: OutcomeNetwork, node: _Node) -> None:
         m = node.rows[-1]
         s = slice(int(net.indptr[m]), int(net.indptr[m + 1]))
         self.j, self.d = net.heads[s], net.lengths[s]
@@ -296,7 +278,9 @@ class _Expansion:
         self.into_end = self.j == net.end
 
 
-def _arrive(net: _Network, node: _Node, ex: _Expansion, target: Goal, stats: SearchStats) -> None:
+def _arrive(
+    net: OutcomeNetwork, node: _Node, ex: _Expansion, target: Goal, stats: SearchStats
+) -> None:
     """Offer the node's arrival at B (its mass that meets B's limits) to the goal."""
     if not ex.into_end.any():
         return
@@ -311,7 +295,7 @@ def _arrive(net: _Network, node: _Node, ex: _Expansion, target: Goal, stats: Sea
 
 
 def _children(
-    net: _Network,
+    net: OutcomeNetwork,
     node: _Node,
     budget: int,
     target: Goal,
@@ -360,7 +344,7 @@ def _children(
 
 
 def _child(
-    net: _Network,
+    net: OutcomeNetwork,
     node: _Node,
     ex: _Expansion,
     c: int,
