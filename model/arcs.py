@@ -110,6 +110,18 @@ class CandidateArcs:
         return slice(int(self.indptr[i]), int(self.indptr[i + 1]))
 
     @cached_property
+    def into(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The arcs grouped by head, each group in CSR order: ``(ptr, tails, lengths)``, the
+        arcs into row ``j`` being ``tails[ptr[j]:ptr[j + 1]]`` with leg lengths
+        ``lengths[ptr[j]:ptr[j + 1]]`` (what the backward searches read)."""
+        order = np.argsort(self.heads, kind="stable")
+        ptr = np.searchsorted(self.heads[order], np.arange(self.indptr.size))
+        tails, lengths = self.tails[order], self.lengths[order]
+        for a in (ptr, tails, lengths):
+            a.setflags(write=False)
+        return ptr, tails, lengths
+
+    @cached_property
     def matrix(self) -> sp.csr_matrix:
         """The arcs as a sparse matrix of leg lengths (explicit entries only)."""
         import scipy.sparse as sp

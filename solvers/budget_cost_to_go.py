@@ -76,9 +76,7 @@ class BudgetCostToGo:
         n, start, end = instance.n, instance.start, instance.end
         vertical, slack = rule.vertical, rule.bound_slack
         own, other = rule.own_limit, rule.other_limit
-        order = np.argsort(arcs.heads, kind="stable")
-        tails, heads, lengths = arcs.tails[order], arcs.heads[order], arcs.lengths[order]
-        ptr = np.searchsorted(heads, np.arange(n + 1))
+        ptr, tails, lengths = arcs.into
         from_a = np.asarray(arcs.distance_from_start)
         usable = (tails != start) & (tails != end)
         self._slack = slack
