@@ -265,22 +265,9 @@ def _sweep(drive: _Drive) -> Result:
             return drive.done(
                 points, Status.TIME_LIMIT, f"time limit reached at {k} corrections, no path"
             )
-        if status is not Status.OPTIMAL:
-            fp = drive.point(p, False, bound)
-            if not points or fp.length < points[-1].length:
-                points.append(fp)
-            return drive.done(
-                points,
-                Status.TIME_LIMIT,
-                f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
-                "before it are proved",
-            )
-        fp = drive.point(p, True, bound)
-        better = not points or (
-            fp.length < points[-1].length and not same_length(fp.length, points[-1].length)
-        )
-        if better:
-            points.append(fp)
+        ended, better = _step(drive, points, p, bound, status, k)
+        if ended is not None:
+            return ended
         if shortest is None and not better:
             # a stall: does any path, with any number of corrections, beat the last point?
             s, _, status = run.minimise("length", LENGTH)
@@ -297,28 +284,48 @@ def _sweep(drive: _Drive) -> Result:
         k += 1
 
 
+def _step(
+    drive: _Drive,
+    points: list[FrontPoint],
+    p: CheckReport,
+    bound: float,
+    status: Status,
+    k: int,
+) -> tuple[Result | None, bool]:
+    """Take the sweep's shortest path ``p`` with at most ``k`` corrections into ``points``.
+
+    Return the result that ends the front (the time limit stopped the solve: ``p`` is kept,
+    unproved, if shorter than the last point) or ``None``, and whether a proved point was
+    added (``p`` is strictly shorter than the last point: else k adds no front point).
+    """
+    if status is not Status.OPTIMAL:
+        fp = drive.point(p, False, bound)
+        if not points or fp.length < points[-1].length:
+            points.append(fp)
+        reason = (
+            f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
+            "before it are proved"
+        )
+        return drive.done(points, Status.TIME_LIMIT, reason), False
+    fp = drive.point(p, True, bound)
+    better = not points or (
+        fp.length < points[-1].length and not same_length(fp.length, points[-1].length)
+    )
+    if better:
+        points.append(fp)
+    return None, better
+
+
 def _pareto(drive: _Drive, k_min: int, shortest: CheckReport) -> Result:
     points: list[FrontPoint] = []
     k = k_min
     while True:
         p, bound, status = drive.run.minimise("length", LENGTH, max_corrections=k)
         assert p is not None
-        if status is not Status.OPTIMAL:
-            fp = drive.point(p, False, bound)
-            if not points or fp.length < points[-1].length:
-                points.append(fp)
-            return drive.done(
-                points,
-                Status.TIME_LIMIT,
-                f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
-                "before it are proved",
-            )
-        fp = drive.point(p, True, bound)
-        if not points or (
-            fp.length < points[-1].length and not same_length(fp.length, points[-1].length)
-        ):
-            points.append(fp)
-        if same_length(fp.length, shortest.length):
+        ended, _ = _step(drive, points, p, bound, status, k)
+        if ended is not None:
+            return ended
+        if same_length(p.length, shortest.length):
             return drive.done(points, Status.OPTIMAL)
         k += 1
 
