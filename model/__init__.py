@@ -1,5 +1,5 @@
 """What the problem is: instances, parameters, candidate arcs, turning, unreliable corrections,
-the checker, the MILP data."""
+no-fly zones, the checker, the MILP data."""
 
 from .arcs import CandidateArcs, leg_lengths, reachability_issue
 from .checker import CheckReport, Leg, check
@@ -22,12 +22,15 @@ from .reliability import (
 )
 from .turning import MODELS as TURN_MODELS
 from .turning import Turning, default_turning
+from .zones import Box, Cylinder, Sphere, Zone, ZoneSet
 
 __all__ = [
     "DATASET_PARAMETERS",
     "TURN_MODELS",
+    "Box",
     "CandidateArcs",
     "CheckReport",
+    "Cylinder",
     "ErrorRule",
     "FlownLeg",
     "Instance",
@@ -39,7 +42,10 @@ __all__ = [
     "Parameters",
     "Reliability",
     "Simulation",
+    "Sphere",
     "Turning",
+    "Zone",
+    "ZoneSet",
     "bundled_names",
     "check",
     "default_reliability",

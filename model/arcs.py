@@ -8,6 +8,11 @@ candidate arcs. They are found with a k-d tree (no dense n x n matrix is ever fo
 search radius, :meth:`Parameters.max_leg` widened by a relative 1e-9, only finds candidates:
 the rule decides. They are stored in compressed sparse row form, sorted by tail then head.
 
+No-fly zones (:mod:`uavplan.model.zones`) remove every arc whose straight leg enters one, so
+that Problems 1 and 3 and every method that reads the arcs honour them; ``through_zones=True``
+keeps those arcs (:attr:`~uavplan.model.instance.Instance.open_arcs`), for Problem 2, whose
+flown legs curve away from their chords and are tested against the zones leg by leg.
+
 Leg lengths are computed by :func:`leg_lengths` with one fixed operation order, so every part of
 the package that measures a leg gets the same floating-point number.
 """
@@ -58,8 +63,9 @@ class CandidateArcs:
     end: int
 
     @classmethod
-    def build(cls, instance: Instance) -> CandidateArcs:
-        """Find the candidate arcs of ``instance`` with :class:`scipy.spatial.cKDTree`."""
+    def build(cls, instance: Instance, through_zones: bool = False) -> CandidateArcs:
+        """Find the candidate arcs of ``instance`` with :class:`scipy.spatial.cKDTree`; arcs
+        whose straight leg enters a no-fly zone are left out unless ``through_zones``."""
         params, coords, kinds = instance.params, instance.coords, instance.kinds
         n = instance.n
         cap = np.empty(n)
@@ -92,6 +98,9 @@ class CandidateArcs:
         lengths = leg_lengths(coords[tails], coords[heads])
         keep = instance.rule.leg_allowed(heads, lengths)
         tails, heads, lengths = tails[keep], heads[keep], lengths[keep]
+        if instance.zones and not through_zones:
+            keep = ~instance.zone_set.blocked(coords[tails], coords[heads])
+            tails, heads, lengths = tails[keep], heads[keep], lengths[keep]
         indptr = np.zeros(n + 1, dtype=np.int64)
         np.add.at(indptr, tails + 1, 1)
         np.cumsum(indptr, out=indptr)
@@ -200,9 +209,10 @@ def reachability_issue(instance: Instance) -> str | None:
     if np.isfinite(arcs.distance_to_end[instance.start]):
         return None
     p = instance.params
+    zones = ", none entering a no-fly zone," if instance.zones else ""
     return (
         "A -> B is impossible under these thresholds: legs into vertical points are at most "
         f"{p.max_leg(Kind.VERTICAL):g} m, into horizontal points at most "
         f"{p.max_leg(Kind.HORIZONTAL):g} m and into B at most {p.max_leg(Kind.END):g} m, "
-        "and no chain of such legs joins A to B"
+        f"and no chain of such legs{zones} joins A to B"
     )

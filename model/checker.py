@@ -11,7 +11,9 @@ can catch their bugs. It follows the model literally:
   :func:`uavplan.model.leg_lengths`, so both give the same double);
 * on arrival at a vertical point ``v <= alpha1`` and ``h <= alpha2`` are required, then
   ``v := 0``; at a horizontal point ``v <= beta1`` and ``h <= beta2``, then ``h := 0``;
-* on arrival at B ``v < theta`` and ``h < theta`` (strict).
+* on arrival at B ``v < theta`` and ``h < theta`` (strict);
+* no leg enters a no-fly zone of the instance (:mod:`uavplan.model.zones`: touching a zone's
+  surface is allowed); a leg that does is named with the lowest-numbered zone it enters.
 
 For Problem 2 (``problem=2``) each leg is flown under a :class:`~uavplan.model.turning.Turning`
 (turning radius, heading at A, turning model; see :mod:`uavplan.model.turning`): the leg's
@@ -214,7 +216,9 @@ def _fly(
     legs, violations = [], []
     heading = None if turning is None else turning.heading
     for a, b, pa, pb, kind in zip(rows, rows[1:], ids, ids[1:], kinds[1:]):
+        entered = _zone_entered(instance, (a, b), (pa, pb), turning, heading)
         shape, heading, broken = _leg_shape(instance.coords, (a, b), (pa, pb), turning, heading)
+        broken += entered
         d = shape.length
         total += d
         v += prm.delta * d
@@ -299,6 +303,31 @@ def _leg_shape(
         )
     shape = _Shape(flown.length, chord, flown.arc, flown.straight, flown.angle, flown.manoeuvre)
     return shape, flown.heading, broken
+
+
+def _zone_entered(
+    instance: Instance,
+    rows: tuple[int, int],
+    points: tuple[int, int],
+    turning: Turning | None,
+    heading: tuple[float, float, float] | None,
+) -> list[str]:
+    """Why the leg between ``rows``, flown from ``heading``, is not allowed by the no-fly
+    zones (the lowest-numbered zone it enters), if so."""
+    if not instance.zones:
+        return []
+    zones, coords = instance.zone_set, instance.coords
+    a, b = rows
+    if turning is None:
+        k = int(zones.first_blocking(coords[a], coords[b])[0])
+    else:
+        k = zones.first_blocking_flown(coords[a], heading, coords[b], turning.radius, turning.model)
+    if k < 0:
+        return []
+    zone = instance.zones[k]
+    label = f"no-fly zone {k}" + (f" {zone.name!r}" if zone.name else "")
+    flown = "" if turning is None else "flown "
+    return [f"the {flown}leg {points[0]} -> {points[1]} enters {label}: {zone.describe()}"]
 
 
 def _arrival(

@@ -24,6 +24,7 @@ if TYPE_CHECKING:
 
     from .arcs import CandidateArcs
     from .error_rule import ErrorRule
+    from .zones import Zone, ZoneSet
 
 _ARRAYS = ("ids", "coords", "kinds", "unreliable")
 """The array fields, compared element by element."""
@@ -60,6 +61,11 @@ class Instance:
     name
         A name for reports: a string without control or line-break characters, so that the
         own format writes it on one line and reads it back.
+    zones
+        No-fly zones (:mod:`uavplan.model.zones`): :class:`~uavplan.model.zones.Sphere`,
+        :class:`~uavplan.model.zones.Cylinder` and :class:`~uavplan.model.zones.Box` objects,
+        or mappings in the own format's form (``{"shape": "sphere", "x": ..., ...}``). No leg
+        may enter one; none may hold A or B inside. Empty by default.
 
     Raises
     ------
@@ -71,7 +77,7 @@ class Instance:
     -----
     Two instances are equal (``==``) when their four arrays are equal element by element
     (:func:`numpy.array_equal`, so ``0.0`` equals ``-0.0``), in the same order, and their
-    parameters and names are equal: two loads of one file are equal, and a changed
+    parameters, names and zones are equal: two loads of one file are equal, and a changed
     coordinate, kind, flag, parameter or name makes them unequal. The hash follows the same
     contents, so an instance can key a dict; it is computed once (the arrays cannot change).
     """
@@ -82,6 +88,7 @@ class Instance:
     unreliable: np.ndarray
     params: Parameters
     name: str = "instance"
+    zones: tuple[Zone, ...] = ()
     _index: dict[int, int] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -141,6 +148,8 @@ class Instance:
         issue = name_issue(self.name)
         if issue is not None:
             raise ValueError(f"field 'name': {issue}")
+        zones = _checked_zones(self.zones, ids, coords, kinds)
+        object.__setattr__(self, "zones", zones)
         object.__setattr__(self, "ids", _frozen(ids.astype(np.int64)))
         object.__setattr__(self, "coords", _frozen(coords))
         object.__setattr__(self, "kinds", _frozen(kinds.astype(np.int8)))
@@ -179,8 +188,29 @@ class Instance:
         return [int(self.ids[r]) for r in rows]
 
     def with_params(self, params: Parameters) -> Instance:
-        """Return the same points under other parameters."""
-        return Instance(self.ids, self.coords, self.kinds, self.unreliable, params, self.name)
+        """Return the same points and zones under other parameters."""
+        return Instance(
+            self.ids, self.coords, self.kinds, self.unreliable, params, self.name, self.zones
+        )
+
+    def with_zones(self, zones: tuple[Zone, ...] | list[Zone]) -> Instance:
+        """Return the same points and parameters with other no-fly zones (``()``: none)."""
+        return Instance(
+            self.ids,
+            self.coords,
+            self.kinds,
+            self.unreliable,
+            self.params,
+            self.name,
+            tuple(zones),
+        )
+
+    @cached_property
+    def zone_set(self) -> ZoneSet:
+        """The zones, indexed for leg queries (see :mod:`uavplan.model.zones`)."""
+        from .zones import ZoneSet
+
+        return ZoneSet(self.zones)
 
     @cached_property
     def arcs(self) -> CandidateArcs:
@@ -188,6 +218,17 @@ class Instance:
         from .arcs import CandidateArcs
 
         return CandidateArcs.build(self)
+
+    @cached_property
+    def open_arcs(self) -> CandidateArcs:
+        """The candidate arcs with the legs through no-fly zones kept: Problem 2's relaxation,
+        whose flown legs are tested against the zones one by one (:attr:`arcs` when there are
+        no zones)."""
+        if not self.zones:
+            return self.arcs
+        from .arcs import CandidateArcs
+
+        return CandidateArcs.build(self, through_zones=True)
 
     @cached_property
     def rule(self) -> ErrorRule:
@@ -282,6 +323,7 @@ class Instance:
         return (
             self.name == other.name
             and self.params == other.params
+            and self.zones == other.zones
             and all(np.array_equal(getattr(self, a), getattr(other, a)) for a in _ARRAYS)
         )
 
@@ -293,11 +335,34 @@ class Instance:
         # Adding 0.0 turns -0.0 into 0.0, which == holds equal, so equal instances hash alike.
         coords = self.coords + 0.0
         arrays = (self.ids, coords, self.kinds, self.unreliable)
-        return hash((self.name, self.params, *(a.tobytes() for a in arrays)))
+        return hash((self.name, self.params, self.zones, *(a.tobytes() for a in arrays)))
 
     def __repr__(self) -> str:
         counts = {k.label: int(np.count_nonzero(self.kinds == k)) for k in Kind}
         return (
             f"Instance(name={self.name!r}, n={self.n}, vertical={counts['vertical']}, "
-            f"horizontal={counts['horizontal']}, unreliable={int(self.unreliable.sum())})"
+            f"horizontal={counts['horizontal']}, unreliable={int(self.unreliable.sum())}"
+            + (f", zones={len(self.zones)})" if self.zones else ")")
         )
+
+
+def _checked_zones(
+    zones: object, ids: np.ndarray, coords: np.ndarray, kinds: np.ndarray
+) -> tuple[Zone, ...]:
+    """The zones as a tuple of zone objects, each valid and holding neither A nor B."""
+    if not zones:
+        return ()
+    from .zones import as_zones
+
+    if isinstance(zones, (str, bytes, dict)):
+        raise ValueError("field 'zones': expected a sequence of zones")
+    checked = as_zones(zones)  # type: ignore[arg-type]
+    for kind in (Kind.START, Kind.END):
+        row = int(np.flatnonzero(kinds == kind)[0])
+        for k, zone in enumerate(checked):
+            if zone.contains(coords[row]):
+                raise ValueError(
+                    f"zone {k}: the {kind.label} point {int(ids[row])} lies inside this "
+                    f"{zone.describe()}"
+                )
+    return checked

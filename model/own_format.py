@@ -9,12 +9,23 @@ point a row, with ``kind`` one of ``start, end, vertical, horizontal`` and ``unr
 or ``1``.
 Coordinates are in metres, written with the shortest representation that reads back to the
 same double (``repr``).
+
+No-fly zones (:mod:`uavplan.model.zones`) are header lines of their own, one zone a line and
+as many as needed, numbered 0, 1, ... in file order, each a TOML inline table::
+
+    # zone = {shape = "sphere", x = 1000.0, y = 2000.0, z = 500.0, radius = 300.0}
+    # zone = {shape = "cylinder", x = 5000.0, y = 0.0, radius = 800.0, bottom = 0.0, top = 4000.0}
+    # zone = {shape = "cylinder", x = 9000.0, y = 0.0, radius = 800.0}
+    # zone = {shape = "box", xmin = 0.0, ymin = 0.0, zmin = 0.0, xmax = 9.0, ymax = 9.0, zmax = 9.0}
+
+A cylinder without ``bottom`` or ``top`` is unbounded that way; any zone may carry a ``name``.
 """
 
 from __future__ import annotations
 
 import csv
 import io
+import math
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -35,6 +46,7 @@ from .point_records import (
     read_integer,
     read_xyz,
 )
+from .zones import Zone, zone_from_dict, zone_to_dict
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -62,6 +74,8 @@ def own_text(instance: Instance) -> str:
     out.write(f"# name = {_toml_string(instance.name)}\n")
     for key, value in instance.params.as_dict().items():
         out.write(f"# {key} = {value!r}\n")
+    for zone in instance.zones:
+        out.write(f"# zone = {_toml_table(zone_to_dict(zone))}\n")
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(OWN_HEADER)
     for i in range(instance.n):
@@ -80,7 +94,7 @@ def parse_own(
     single values of either.
     """
     lines = text.splitlines()
-    values, where, header_row = _header_block(lines, label)
+    values, where, header_row, zone_lines = _header_block(lines, label)
     header = [c.strip().lower() for c in lines[header_row - 1].split(",")] if lines else []
     if header != OWN_HEADER:
         raise InstanceError(
@@ -92,18 +106,60 @@ def parse_own(
     if issue is not None:
         raise InstanceError(label, issue, where.get("name"), "name")
     records = _records(lines, header_row, label)
-    return assemble(records, label, params, str(name))
+    zones = _zones(zone_lines, label)
+    instance = assemble(records, label, params, str(name))
+    if not zones:
+        return instance
+    try:
+        return instance.with_zones(zones)
+    except ValueError as exc:  # a zone holding A or B: reported on the zone's own line
+        k = int(str(exc).split(":")[0].split()[1])
+        raise InstanceError(label, str(exc).split(": ", 1)[1], zone_lines[k][0], "zone") from None
+
+
+def _toml_table(record: dict[str, object]) -> str:
+    """A zone's mapping as a TOML inline table (numbers by ``repr``, so they read back)."""
+    cells = []
+    for key, value in record.items():
+        if isinstance(value, str):
+            text = _toml_string(value)
+        elif value == math.inf:
+            text = "inf"
+        elif value == -math.inf:
+            text = "-inf"
+        else:
+            text = repr(float(value))  # type: ignore[arg-type]
+        cells.append(f"{key} = {text}")
+    return "{" + ", ".join(cells) + "}"
+
+
+def _zones(zone_lines: list[tuple[int, object]], label: str) -> list[Zone]:
+    """The zones of the header's ``zone`` lines; a bad one is reported on its line."""
+    zones = []
+    for line_no, record in zone_lines:
+        try:
+            zones.append(zone_from_dict(record))  # type: ignore[arg-type]
+        except (TypeError, ValueError) as exc:
+            text = str(exc)
+            field = "zone"
+            if text.startswith("field '"):
+                field, text = text[7:].split("': ", 1)
+            raise InstanceError(label, text, line_no, field) from None
+    return zones
 
 
 def _toml_string(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _header_block(lines: list[str], label: str) -> tuple[dict[str, object], dict[str, int], int]:
-    """The header block's values, the line of each, and the line after the block (the
-    header's, 1-based)."""
+def _header_block(
+    lines: list[str], label: str
+) -> tuple[dict[str, object], dict[str, int], int, list[tuple[int, object]]]:
+    """The header block's values, the line of each, the line after the block (the
+    header's, 1-based), and the zone lines (line, table)."""
     values: dict[str, object] = {}
     where: dict[str, int] = {}
+    zone_lines: list[tuple[int, object]] = []
     line_no = 0
     for line_no, line in enumerate(lines, start=1):
         stripped = line.strip()
@@ -119,13 +175,16 @@ def _header_block(lines: list[str], label: str) -> tuple[dict[str, object], dict
                 label, f"bad header line {body!r} ({exc})", line_no, "parameters"
             ) from None
         for key, value in parsed.items():
+            if key == "zone":
+                zone_lines.append((line_no, value))
+                continue
             if key != "name" and key not in PARAMETER_NAMES:
                 raise InstanceError(label, f"unknown header key {key!r}", line_no, key)
             if key in where:
                 first = f"first on line {where[key]}"
                 raise InstanceError(label, f"duplicate header key {key!r} ({first})", line_no, key)
             values[key], where[key] = value, line_no
-    return values, where, line_no
+    return values, where, line_no, zone_lines
 
 
 def _parameters(

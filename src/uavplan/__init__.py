@@ -23,6 +23,8 @@ from .heuristics import HEURISTICS, HeuristicResult, run_heuristic
 from .html_report import report, report_html
 from .model import (
     DATASET_PARAMETERS,
+    Box,
+    Cylinder,
     CheckReport,
     Instance,
     InstanceError,
@@ -30,6 +32,7 @@ from .model import (
     OptionError,
     Parameters,
     Reliability,
+    Sphere,
     Turning,
     bundled_names,
     check,
@@ -62,6 +65,9 @@ __all__ = [
     "report_html",
     "DATASET_PARAMETERS",
     "HEURISTICS",
+    "Box",
+    "Cylinder",
+    "Sphere",
     "CertificationError",
     "CheckReport",
     "CheckerRejected",

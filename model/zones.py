@@ -1,0 +1,600 @@
+r"""No-fly zones: spheres, vertical cylinders and axis-aligned boxes a flown leg may not enter.
+
+The rule
+    A zone is an *open* set: a sphere :math:`|X - c| < r`, a vertical cylinder
+    :math:`(x - c_x)^2 + (y - c_y)^2 < r^2` with ``bottom < z < top`` (either end may be
+    infinite), or a box ``xmin < x < xmax``, ``ymin < y < ymax``, ``zmin < z < zmax``. A leg is
+    *blocked* when some point of what is flown lies inside a zone; a leg that only touches a
+    zone's surface (a tangent, a leg along a face, an end point on the surface) is allowed.
+    In Problems 1 and 3 what is flown is the straight leg; in Problem 2 under the geometric
+    turning model it is the turning arc and then the straight part
+    (:mod:`uavplan.model.flown_leg`); under the paper's turning model, which has no geometry
+    of its own, it is the chord.
+
+Arithmetic
+    This module's arithmetic is the definition of a blocked leg, as
+    :mod:`uavplan.model.flown_leg`'s is of a flown length: the checker and every solver call
+    these functions, so they decide every leg alike, to the bit. A straight leg
+    :math:`P + t(Q - P)`, :math:`t \in [0, 1]`, is tested in closed form: each condition of
+    the zone's interior holds on an open interval of t (a quadratic's roots for a sphere or a
+    cylinder's side, a linear one for a plane), and the leg is blocked iff those intervals and
+    [0, 1] share a point. A turning arc :math:`X(s) = P + R\sin s\,u + R(1 - \cos s)\,e_2`,
+    :math:`s \in [0, \varphi]`, is cut at every angle where one of the zone's conditions can
+    change (the roots of a sinusoid for a sphere or a plane, of a degree-2 trigonometric
+    polynomial for a cylinder's side, found as polynomial roots on the unit circle); it is
+    blocked iff the midpoint of some piece lies inside the zone.
+
+The index
+    :class:`ZoneSet` keeps the zones of an instance with a :class:`scipy.spatial.cKDTree` over
+    their horizontal centres, so that a leg is only tested against the zones whose horizontal
+    extent comes within reach of it: thousands of zones cost little.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import MISSING, dataclass, field, fields
+from functools import cached_property
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from scipy.spatial import cKDTree
+
+__all__ = [
+    "SHAPES",
+    "Box",
+    "Cylinder",
+    "Sphere",
+    "Zone",
+    "ZoneSet",
+    "zone_from_dict",
+]
+
+Point = Sequence[float] | np.ndarray
+"""A point or a vector: three numbers."""
+
+SHAPES = ("sphere", "cylinder", "box")
+"""The zone shapes, as the own format names them."""
+
+
+def _finite(name: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ValueError(f"field '{name}': expected a number, got {value!r}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"field '{name}': must be finite, got {x!r}")
+    return x
+
+
+def _positive(name: str, value: object) -> float:
+    x = _finite(name, value)
+    if not x > 0.0:
+        raise ValueError(f"field '{name}': must be positive, got {x!r}")
+    return x
+
+
+def _end(name: str, value: object, infinite: float) -> float:
+    """A cylinder's bottom or top: finite, or the infinity on its own side."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise ValueError(f"field '{name}': expected a number, got {value!r}")
+    x = float(value)
+    if math.isnan(x) or (math.isinf(x) and x != infinite):
+        raise ValueError(f"field '{name}': must be finite or {infinite!r}, got {x!r}")
+    return x
+
+
+def _name(value: object) -> str:
+    if not isinstance(value, str) or any(not c.isprintable() for c in value):
+        raise ValueError(f"field 'name': expected printable text, got {value!r}")
+    return value
+
+
+@dataclass(frozen=True)
+class Sphere:
+    """A ball of the given centre and radius (m); its interior is a no-fly zone."""
+
+    x: float
+    y: float
+    z: float
+    radius: float
+    name: str = ""
+    shape: str = field(default="sphere", init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        for key in ("x", "y", "z"):
+            object.__setattr__(self, key, _finite(key, getattr(self, key)))
+        object.__setattr__(self, "radius", _positive("radius", self.radius))
+        object.__setattr__(self, "name", _name(self.name))
+
+    def contains(self, p: Point) -> bool:
+        """Whether point ``p`` lies inside (not on the surface)."""
+        dx, dy, dz = float(p[0]) - self.x, float(p[1]) - self.y, float(p[2]) - self.z
+        return dx * dx + dy * dy + dz * dz < self.radius * self.radius
+
+    @property
+    def extent(self) -> tuple[float, float, float, float, float]:
+        """Horizontal centre, horizontal radius, lowest and highest z of the zone."""
+        return self.x, self.y, self.radius, self.z - self.radius, self.z + self.radius
+
+    def describe(self) -> str:
+        """A short description for messages."""
+        return f"sphere at ({self.x:g}, {self.y:g}, {self.z:g}) of radius {self.radius:g} m"
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """A vertical cylinder: axis at ``(x, y)``, radius, from ``bottom`` to ``top`` (m).
+
+    ``bottom`` may be ``-inf`` and ``top`` ``inf`` (the default: a column of unbounded height).
+    """
+
+    x: float
+    y: float
+    radius: float
+    bottom: float = -math.inf
+    top: float = math.inf
+    name: str = ""
+    shape: str = field(default="cylinder", init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        for key in ("x", "y"):
+            object.__setattr__(self, key, _finite(key, getattr(self, key)))
+        object.__setattr__(self, "radius", _positive("radius", self.radius))
+        object.__setattr__(self, "bottom", _end("bottom", self.bottom, -math.inf))
+        object.__setattr__(self, "top", _end("top", self.top, math.inf))
+        if not self.bottom < self.top:
+            raise ValueError(
+                f"field 'top': must be above the bottom {self.bottom!r}, got {self.top!r}"
+            )
+        object.__setattr__(self, "name", _name(self.name))
+
+    def contains(self, p: Point) -> bool:
+        """Whether point ``p`` lies inside (not on the surface)."""
+        dx, dy = float(p[0]) - self.x, float(p[1]) - self.y
+        z = float(p[2])
+        return dx * dx + dy * dy < self.radius * self.radius and self.bottom < z < self.top
+
+    @property
+    def extent(self) -> tuple[float, float, float, float, float]:
+        """Horizontal centre, horizontal radius, lowest and highest z of the zone."""
+        return self.x, self.y, self.radius, self.bottom, self.top
+
+    def describe(self) -> str:
+        """A short description for messages."""
+        height = ""
+        if math.isfinite(self.bottom) or math.isfinite(self.top):
+            height = f", z from {self.bottom:g} to {self.top:g} m"
+        return f"cylinder at ({self.x:g}, {self.y:g}) of radius {self.radius:g} m{height}"
+
+
+@dataclass(frozen=True)
+class Box:
+    """An axis-aligned box from ``(xmin, ymin, zmin)`` to ``(xmax, ymax, zmax)`` (m)."""
+
+    xmin: float
+    ymin: float
+    zmin: float
+    xmax: float
+    ymax: float
+    zmax: float
+    name: str = ""
+    shape: str = field(default="box", init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        for key in ("xmin", "ymin", "zmin", "xmax", "ymax", "zmax"):
+            object.__setattr__(self, key, _finite(key, getattr(self, key)))
+        for axis in "xyz":
+            lo, hi = getattr(self, f"{axis}min"), getattr(self, f"{axis}max")
+            if not lo < hi:
+                raise ValueError(
+                    f"field '{axis}max': must be above {axis}min {lo!r}, got {hi!r} "
+                    "(an inverted or empty box)"
+                )
+        object.__setattr__(self, "name", _name(self.name))
+
+    @property
+    def lo(self) -> tuple[float, float, float]:
+        return self.xmin, self.ymin, self.zmin
+
+    @property
+    def hi(self) -> tuple[float, float, float]:
+        return self.xmax, self.ymax, self.zmax
+
+    def contains(self, p: Point) -> bool:
+        """Whether point ``p`` lies inside (not on the surface)."""
+        return all(lo < float(c) < hi for lo, c, hi in zip(self.lo, p, self.hi))
+
+    @property
+    def extent(self) -> tuple[float, float, float, float, float]:
+        """Horizontal centre, horizontal radius, lowest and highest z of the zone."""
+        cx, cy = 0.5 * (self.xmin + self.xmax), 0.5 * (self.ymin + self.ymax)
+        rho = 0.5 * math.hypot(self.xmax - self.xmin, self.ymax - self.ymin)
+        return cx, cy, rho, self.zmin, self.zmax
+
+    def describe(self) -> str:
+        """A short description for messages."""
+        return (
+            f"box from ({self.xmin:g}, {self.ymin:g}, {self.zmin:g}) "
+            f"to ({self.xmax:g}, {self.ymax:g}, {self.zmax:g})"
+        )
+
+
+Zone = Sphere | Cylinder | Box
+"""Any no-fly zone."""
+
+_CLASSES: dict[str, type] = {"sphere": Sphere, "cylinder": Cylinder, "box": Box}
+
+
+def zone_from_dict(record: dict[str, object]) -> Zone:
+    """The zone a mapping describes: ``shape`` and the shape's fields (its own format line).
+
+    Raises
+    ------
+    ValueError
+        For an unknown shape, a missing or unknown field or a bad value; the message names
+        the field.
+    """
+    if not isinstance(record, dict):
+        raise ValueError(f"field 'zone': expected a table of fields, got {record!r}")
+    shape = record.get("shape")
+    if shape not in _CLASSES:
+        raise ValueError(f"field 'shape': expected one of {', '.join(SHAPES)}, got {shape!r}")
+    cls = _CLASSES[str(shape)]
+    names = [f.name for f in fields(cls) if f.init]
+    unknown = [k for k in record if k != "shape" and k not in names]
+    if unknown:
+        raise ValueError(f"field '{unknown[0]}': unknown for a {shape}")
+    required = [f.name for f in fields(cls) if f.init and f.default is MISSING]
+    missing = [k for k in required if k not in record]
+    if missing:
+        raise ValueError(f"field '{missing[0]}': missing for a {shape}")
+    return cls(**{k: v for k, v in record.items() if k != "shape"})  # type: ignore[no-any-return]
+
+
+def zone_to_dict(zone: Zone) -> dict[str, object]:
+    """The mapping :func:`zone_from_dict` reads back as ``zone`` (defaults left out)."""
+    out: dict[str, object] = {"shape": zone.shape}
+    for f in fields(zone):
+        if not f.init:
+            continue
+        value = getattr(zone, f.name)
+        if f.default is not MISSING and value == f.default:
+            continue
+        out[f.name] = value
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Straight legs, many at once: P (m, 3), Q (m, 3), each tested against the zone of its pair.
+
+_EMPTY = (np.inf, -np.inf)
+
+
+def _quadratic_below(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The open interval of t where ``a t^2 + b t + c < 0`` (``a >= 0``), as ``(lo, hi)``;
+    an empty interval is ``(inf, -inf)``, all of t ``(-inf, inf)``."""
+    disc = b * b - 4.0 * a * c
+    root = np.sqrt(np.where(disc > 0.0, disc, 0.0))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (-b - root) / (2.0 * a)
+        t2 = (-b + root) / (2.0 * a)
+    proper = (a > 0.0) & (disc > 0.0)
+    flat = a == 0.0  # a vertical leg against a cylinder's side: b is 0 as well
+    lo = np.where(proper, t1, np.where(flat & (c < 0.0), -np.inf, np.inf))
+    hi = np.where(proper, t2, np.where(flat & (c < 0.0), np.inf, -np.inf))
+    return lo, hi
+
+
+def _slab(
+    p: np.ndarray, d: np.ndarray, lo: np.ndarray, hi: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The open interval of t where ``lo < p + t d < hi``."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t_lo = (lo - p) / d
+        t_hi = (hi - p) / d
+    moving = d != 0.0
+    inside = (lo < p) & (p < hi)
+    first = np.where(moving, np.minimum(t_lo, t_hi), np.where(inside, -np.inf, np.inf))
+    last = np.where(moving, np.maximum(t_lo, t_hi), np.where(inside, np.inf, -np.inf))
+    return first, last
+
+
+def _meets_leg(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Whether the open interval ``(lo, hi)`` and the closed [0, 1] share a point."""
+    return (lo < hi) & (lo < 1.0) & (hi > 0.0)
+
+
+def _segments_spheres(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Straight legs against spheres ``z`` = (m, 4): cx, cy, cz, r."""
+    d = q - p
+    w = p - z[:, :3]
+    a = (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2]
+    b = 2.0 * ((w[:, 0] * d[:, 0] + w[:, 1] * d[:, 1]) + w[:, 2] * d[:, 2])
+    c = (w[:, 0] * w[:, 0] + w[:, 1] * w[:, 1]) + w[:, 2] * w[:, 2] - z[:, 3] * z[:, 3]
+    lo, hi = _quadratic_below(a, b, c)
+    return _meets_leg(lo, hi)
+
+
+def _segments_cylinders(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Straight legs against cylinders ``z`` = (m, 5): cx, cy, r, bottom, top."""
+    d = q - p
+    wx, wy = p[:, 0] - z[:, 0], p[:, 1] - z[:, 1]
+    a = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]
+    b = 2.0 * (wx * d[:, 0] + wy * d[:, 1])
+    c = (wx * wx + wy * wy) - z[:, 2] * z[:, 2]
+    lo, hi = _quadratic_below(a, b, c)
+    z_lo, z_hi = _slab(p[:, 2], d[:, 2], z[:, 3], z[:, 4])
+    return _meets_leg(np.maximum(lo, z_lo), np.minimum(hi, z_hi))
+
+
+def _segments_boxes(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Straight legs against boxes ``z`` = (m, 6): xmin, ymin, zmin, xmax, ymax, zmax."""
+    d = q - p
+    lo = np.full(p.shape[0], -np.inf)
+    hi = np.full(p.shape[0], np.inf)
+    for k in range(3):
+        first, last = _slab(p[:, k], d[:, k], z[:, k], z[:, k + 3])
+        lo, hi = np.maximum(lo, first), np.minimum(hi, last)
+    return _meets_leg(lo, hi)
+
+
+_SEGMENT_TESTS = {
+    "sphere": _segments_spheres,
+    "cylinder": _segments_cylinders,
+    "box": _segments_boxes,
+}
+
+
+def _row(zone: Zone) -> tuple[float, ...]:
+    """The numbers the array tests read, per shape."""
+    if isinstance(zone, Sphere):
+        return zone.x, zone.y, zone.z, zone.radius
+    if isinstance(zone, Cylinder):
+        return zone.x, zone.y, zone.radius, zone.bottom, zone.top
+    return (*zone.lo, *zone.hi)
+
+
+# ---------------------------------------------------------------------------------------------
+# Turning arcs, one at a time.
+
+_TWO_PI = 2.0 * math.pi
+_ON_CIRCLE = 1e-6
+"""How far from the unit circle a polynomial root may be and still give a cut angle; an extra
+cut only splits a piece in two, so a generous tolerance costs nothing."""
+
+
+def _sinusoid_roots(alpha: float, beta: float, gamma: float) -> list[float]:
+    """The angles s in [0, 2 pi) where ``alpha sin s + beta cos s == gamma``."""
+    amp = math.hypot(alpha, beta)
+    if amp == 0.0 or abs(gamma) > amp:
+        return []
+    psi = math.atan2(alpha, beta)
+    spread = math.acos(max(-1.0, min(1.0, gamma / amp)))
+    return [(psi + spread) % _TWO_PI, (psi - spread) % _TWO_PI]
+
+
+def _trig2_roots(k: float, a1: float, b1: float, a2: float, b2: float) -> list[float]:
+    """The angles where ``k + a1 sin s + b1 cos s + a2 sin 2s + b2 cos 2s == 0``."""
+    coeffs = np.array(
+        [(b2 - 1j * a2) / 2, (b1 - 1j * a1) / 2, k, (b1 + 1j * a1) / 2, (b2 + 1j * a2) / 2]
+    )
+    nonzero = np.flatnonzero(np.abs(coeffs) > 0.0)
+    if nonzero.size < 2:
+        return []
+    roots = np.roots(coeffs[nonzero[0] : nonzero[-1] + 1])
+    return [float(np.angle(z)) % _TWO_PI for z in roots if abs(abs(z) - 1.0) < _ON_CIRCLE]
+
+
+def _arc_cuts(zone: Zone, centre: np.ndarray, ru: np.ndarray, re2: np.ndarray) -> list[float]:
+    """The angles where the arc ``centre + sin s * ru - cos s * re2`` may cross the zone's
+    surface (``ru`` = R u, ``re2`` = R e2)."""
+    cuts: list[float] = []
+    if isinstance(zone, Sphere):
+        dv = centre - np.array([zone.x, zone.y, zone.z])
+        r2 = float(ru @ ru)
+        cuts += _sinusoid_roots(
+            2.0 * float(dv @ ru), -2.0 * float(dv @ re2), zone.radius**2 - float(dv @ dv) - r2
+        )
+        return cuts
+    if isinstance(zone, Cylinder):
+        dh = centre[:2] - np.array([zone.x, zone.y])
+        uh, eh = ru[:2], re2[:2]
+        k = float(dh @ dh) + 0.5 * (float(uh @ uh) + float(eh @ eh)) - zone.radius**2
+        cuts += _trig2_roots(
+            k,
+            2.0 * float(dh @ uh),
+            -2.0 * float(dh @ eh),
+            -float(uh @ eh),
+            0.5 * (float(eh @ eh) - float(uh @ uh)),
+        )
+        for level in (zone.bottom, zone.top):
+            if math.isfinite(level):
+                cuts += _sinusoid_roots(float(ru[2]), -float(re2[2]), level - float(centre[2]))
+        return cuts
+    for axis in range(3):
+        for level in (zone.lo[axis], zone.hi[axis]):
+            cuts += _sinusoid_roots(float(ru[axis]), -float(re2[axis]), level - float(centre[axis]))
+    return cuts
+
+
+def arc_blocked(
+    zone: Zone,
+    p: Point,
+    u: Point,
+    e2: Point,
+    radius: float,
+    angle: float,
+) -> bool:
+    """Whether the turning arc from ``p`` (heading ``u``, toward unit ``e2``, radius ``radius``,
+    turn ``angle``) enters ``zone``: cut at every angle where it may cross the surface, and
+    blocked iff the midpoint of some piece is inside."""
+    if not angle > 0.0:
+        return False
+    pv, uv, ev = (np.asarray(x, dtype=float) for x in (p, u, e2))
+    ru, re2 = radius * uv, radius * ev
+    centre = pv + re2
+    cuts = sorted({0.0, angle, *(s for s in _arc_cuts(zone, centre, ru, re2) if 0.0 < s < angle)})
+    for s0, s1 in zip(cuts, cuts[1:]):
+        s = 0.5 * (s0 + s1)
+        point = pv + math.sin(s) * ru + (1.0 - math.cos(s)) * re2
+        if zone.contains(point):
+            return True
+    return False
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class ZoneSet:
+    """The no-fly zones of an instance, indexed for leg queries.
+
+    Zones are numbered from 0 in the order given; every query answers with the lowest number
+    of a zone that blocks the leg (``-1``: none), so that every caller names the same zone.
+    """
+
+    zones: tuple[Zone, ...]
+
+    def __len__(self) -> int:
+        return len(self.zones)
+
+    @cached_property
+    def _extents(self) -> np.ndarray:
+        """(k, 5): horizontal centre x, y, horizontal radius, lowest z, highest z."""
+        if not self.zones:
+            return np.empty((0, 5))
+        return np.array([z.extent for z in self.zones], dtype=float)
+
+    @cached_property
+    def _tree(self) -> cKDTree:
+        from scipy.spatial import cKDTree
+
+        return cKDTree(self._extents[:, :2])
+
+    @cached_property
+    def _by_shape(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Per shape: the zone numbers and their rows of numbers."""
+        out = {}
+        for shape in SHAPES:
+            idx = [i for i, z in enumerate(self.zones) if z.shape == shape]
+            rows = np.array([_row(self.zones[i]) for i in idx], dtype=float)
+            out[shape] = (np.array(idx, dtype=np.int64), rows)
+        return out
+
+    def candidates(
+        self, p: np.ndarray, q: np.ndarray, reach: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Pairs (leg, zone) that a flight of at most ``reach`` metres from ``p`` to ``q`` might
+        enter: every other pair certainly does not (each point X of such a flight has
+        ``|P - X| + |X - Q| <= reach``, so lies within ``reach / 2`` of the midpoint)."""
+        p, q = np.atleast_2d(np.asarray(p, dtype=float)), np.atleast_2d(np.asarray(q, dtype=float))
+        reach = np.broadcast_to(np.asarray(reach, dtype=float), (p.shape[0],))
+        none = np.empty(0, dtype=np.int64)
+        if not self.zones or p.shape[0] == 0:
+            return none, none
+        ext = self._extents
+        mid = 0.5 * (p + q)
+        half = 0.5 * reach * (1.0 + 1e-9) + 1e-9
+        found = self._tree.query_ball_point(mid[:, :2], half + float(ext[:, 2].max()))
+        sizes = np.fromiter((len(f) for f in found), dtype=np.int64, count=len(found))
+        if not sizes.sum():
+            return none, none
+        legs = np.repeat(np.arange(len(found)), sizes)
+        zones = np.concatenate([np.asarray(f, dtype=np.int64) for f in found if f])
+        gap = np.hypot(mid[legs, 0] - ext[zones, 0], mid[legs, 1] - ext[zones, 1])
+        keep = gap <= half[legs] + ext[zones, 2]
+        keep &= mid[legs, 2] - half[legs] <= ext[zones, 4]
+        keep &= mid[legs, 2] + half[legs] >= ext[zones, 3]
+        return legs[keep], zones[keep]
+
+    def first_blocking(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """For straight legs from rows of ``p`` to rows of ``q``: the lowest number of a zone
+        each enters, ``-1`` where none."""
+        p, q = np.atleast_2d(np.asarray(p, dtype=float)), np.atleast_2d(np.asarray(q, dtype=float))
+        out = np.full(p.shape[0], -1, dtype=np.int64)
+        if not self.zones:
+            return out
+        d = q - p
+        length = np.sqrt((d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2])
+        legs, zones = self.candidates(p, q, length)
+        if legs.size == 0:
+            return out
+        first = np.full(p.shape[0], len(self.zones), dtype=np.int64)
+        shape_of = np.array([SHAPES.index(z.shape) for z in self.zones])
+        for s, shape in enumerate(SHAPES):
+            pick = shape_of[zones] == s
+            if not pick.any():
+                continue
+            numbers, rows = self._by_shape[shape]
+            slot = np.searchsorted(numbers, zones[pick])
+            hit = _SEGMENT_TESTS[shape](p[legs[pick]], q[legs[pick]], rows[slot])
+            np.minimum.at(first, legs[pick][hit], zones[pick][hit])
+        out[first < len(self.zones)] = first[first < len(self.zones)]
+        return out
+
+    def blocked(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """Whether each straight leg from a row of ``p`` to a row of ``q`` enters a zone."""
+        return self.first_blocking(p, q) >= 0
+
+    def first_blocking_flown(
+        self,
+        p: Point,
+        u: Point | None,
+        q: Point,
+        radius: float,
+        model: str,
+    ) -> int:
+        """The lowest number of a zone the leg flown from ``p`` with heading ``u`` to ``q``
+        enters under a turning model (``"geometric"``: arc then straight; ``"paper"``: the
+        chord), ``-1`` if none."""
+        from .flown_leg import turn_leg
+
+        pv, qv = np.asarray(p, dtype=float), np.asarray(q, dtype=float)
+        if model != "geometric" or u is None:
+            return int(self.first_blocking(pv, qv)[0])
+        heading = (float(u[0]), float(u[1]), float(u[2]))
+        leg = turn_leg((pv[0], pv[1], pv[2]), heading, (qv[0], qv[1], qv[2]), radius)
+        reach = max(leg.length, leg.chord)
+        _, near = self.candidates(pv, qv, np.array([reach]))
+        if near.size == 0:
+            return -1
+        if leg.centre is None or leg.arc == 0.0:
+            tangent = pv
+            e2 = None
+        else:
+            e2 = (np.asarray(leg.centre) - pv) / radius
+            uv = np.asarray(u, dtype=float)
+            tangent = (
+                pv + math.sin(leg.angle) * radius * uv + (1.0 - math.cos(leg.angle)) * (radius * e2)
+            )
+        for k in sorted(int(z) for z in near):
+            zone = self.zones[k]
+            if e2 is not None and arc_blocked(zone, pv, u, e2, radius, leg.angle):
+                return k
+            shape = zone.shape
+            rows = np.array([_row(zone)], dtype=float)
+            if _SEGMENT_TESTS[shape](tangent[None, :], qv[None, :], rows)[0]:
+                return k
+        return -1
+
+    def containing(self, point: Point) -> int:
+        """The lowest number of a zone whose interior holds ``point``, ``-1`` if none."""
+        for k, zone in enumerate(self.zones):
+            if zone.contains(point):
+                return k
+        return -1
+
+
+def as_zones(zones: Iterable[Zone | dict[str, object]]) -> tuple[Zone, ...]:
+    """Zones given as zone objects or own-format mappings, as a tuple of zone objects; a bad
+    one raises ``ValueError`` naming ``zone k`` (0-based) and the field."""
+    out = []
+    for k, zone in enumerate(zones):
+        try:
+            out.append(zone if isinstance(zone, (Sphere, Cylinder, Box)) else zone_from_dict(zone))
+        except (TypeError, ValueError) as exc:
+            raise ValueError(f"zone {k}: {exc}") from None
+    return tuple(out)
