@@ -24,8 +24,8 @@ from .html_report import report, report_html
 from .model import (
     DATASET_PARAMETERS,
     Box,
-    Cylinder,
     CheckReport,
+    Cylinder,
     Instance,
     InstanceError,
     Kind,
