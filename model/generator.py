@@ -10,7 +10,12 @@ the east edge. :func:`generate` draws instances of the same kind over any area:
   ``round(unreliable_share * n)`` are flagged unreliable, both chosen uniformly at random;
 - A is at ``(0, y / 2, 5 km)`` and B on the opposite edge, ``(x, y / 2 + u, z)`` with ``u``
   uniform within a tenth of ``y`` and ``z`` uniform in ``[4 km, 6 km]``;
-- the parameters default to data set 1's.
+- the parameters default to data set 1's;
+- ``zones`` no-fly zones (:mod:`uavplan.model.zones`), drawn after everything else (so the
+  points of a seed are the same with or without them): each a sphere, a vertical column
+  (a cylinder of unbounded height) or a box, the shape uniform, the centre uniform over the
+  volume, the radius (a box's half-widths: each uniform in [radius / 2, radius]; its height
+  from the ground) uniform in ``zone_radius``; a zone that would hold A or B is drawn again.
 
 The same arguments give the same instance, bit for bit, on every machine (numpy's PCG64 stream
 is stable across platforms and versions for the calls used here).
@@ -33,6 +38,7 @@ from .accepted_input import MAX_COORDINATE, MAX_POINTS, name_issue
 from .instance import Instance
 from .kinds import Kind
 from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
+from .zones import Box, Cylinder, Sphere, Zone
 
 CONTEST_DENSITY = 611 / 10_000.0
 """Correction points per km² in data set 1 (611 points over 100 km x 100 km)."""
@@ -56,6 +62,8 @@ def generate(
     unreliable_share: float = CONTEST_UNRELIABLE_SHARE,
     params: Parameters | None = None,
     name: str | None = None,
+    zones: int = 0,
+    zone_radius: tuple[float, float] = (1000.0, 5000.0),
 ) -> Instance:
     """Draw a contest-like instance.
 
@@ -73,8 +81,12 @@ def generate(
     params
         Error-model parameters (default: data set 1's).
     name
-        Name of the instance (default ``gen-<x>x<y>km-s<seed>``); no control or line-break
-        characters.
+        Name of the instance (default ``gen-<x>x<y>km-s<seed>``, with ``-z<zones>`` when there
+        are zones); no control or line-break characters.
+    zones
+        Number of no-fly zones (default 0).
+    zone_radius
+        Range ``(low, high)`` of the zones' radii (m), ``0 < low <= high``.
 
     Raises
     ------
@@ -84,6 +96,7 @@ def generate(
         points (a ``density`` error when the density is above the contest's).
     """
     x_km, y_km = _checked(area_km, seed, density, vertical_share, unreliable_share)
+    _checked_zones(zones, zone_radius)
     # The rule is the Instance's; checked here too, so that it is refused before any drawing,
     # as a ParameterError like every other argument.
     if name is not None and name_issue(name) is not None:
@@ -103,9 +116,56 @@ def generate(
     coords = np.vstack([[0.0, y / 2, 5000.0], inner, [x, end_y, end_z]])
     all_kinds = np.concatenate([[int(Kind.START)], kinds, [int(Kind.END)]]).astype(np.int8)
     flags = np.concatenate([[False], unreliable, [False]])
+    drawn = _draw_zones(rng, int(zones), zone_radius, (x, y), coords[0], coords[-1])
     if name is None:
-        name = f"gen-{x_km:g}x{y_km:g}km-s{int(seed)}"
-    return Instance(np.arange(n + 2), coords, all_kinds, flags, params, name)
+        name = f"gen-{x_km:g}x{y_km:g}km-s{int(seed)}" + (f"-z{int(zones)}" if zones else "")
+    return Instance(np.arange(n + 2), coords, all_kinds, flags, params, name, drawn)
+
+
+def _draw_zones(
+    rng: np.random.Generator,
+    count: int,
+    radius: tuple[float, float],
+    extent: tuple[float, float],
+    a: np.ndarray,
+    b: np.ndarray,
+) -> tuple[Zone, ...]:
+    """``count`` zones drawn from ``rng`` (see the module docstring), none holding A or B."""
+    out: list[Zone] = []
+    x, y = extent
+    while len(out) < count:
+        shape = int(rng.integers(3))
+        r = float(rng.uniform(radius[0], radius[1]))
+        cx, cy, cz = (float(c) for c in rng.uniform(0.0, 1.0, size=3) * np.array([x, y, HEIGHT]))
+        zone: Zone
+        if shape == 0:
+            zone = Sphere(cx, cy, cz, r)
+        elif shape == 1:
+            zone = Cylinder(cx, cy, r)
+        else:
+            hx, hy = (float(h) for h in rng.uniform(0.5, 1.0, size=2) * r)
+            zone = Box(cx - hx, cy - hy, 0.0, cx + hx, cy + hy, max(cz, 1.0))
+        if not (zone.contains(a) or zone.contains(b)):
+            out.append(zone)
+    return tuple(out)
+
+
+def _checked_zones(zones: int, zone_radius: tuple[float, float]) -> None:
+    """Refuse a bad zone count or radius range (a :class:`ParameterError`)."""
+    if isinstance(zones, bool) or not isinstance(zones, (int, np.integer)) or zones < 0:
+        raise ParameterError("zones", f"must be a non-negative integer, got {zones!r}")
+    if zones > 100_000:
+        raise ParameterError("zones", f"at most 100000, got {zones!r}")
+    try:
+        low, high = (float(r) for r in zone_radius)
+    except (TypeError, ValueError):
+        raise ParameterError(
+            "zone_radius", f"expected two numbers (low, high), got {zone_radius!r}"
+        ) from None
+    if not (math.isfinite(low) and math.isfinite(high) and 0.0 < low <= high):
+        raise ParameterError(
+            "zone_radius", f"expected 0 < low <= high, both finite, got {zone_radius!r}"
+        )
 
 
 def _checked(

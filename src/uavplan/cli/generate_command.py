@@ -28,6 +28,8 @@ def run(args: argparse.Namespace) -> int:
             unreliable_share=args.unreliable_share,
             params=params,
             name=args.name,
+            zones=args.zones,
+            zone_radius=tuple(args.zone_radius),
         )
     except ParameterError as exc:
         raise UsageError(f"--{exc.field.replace('_', '-')}: {exc.reason}") from None

@@ -365,7 +365,18 @@ def _add_files(sub: argparse._SubParsersAction) -> None:
     over = g.add_argument_group("parameter values (override the set's)")
     for name in REQUIRED_PARAMETERS:
         over.add_argument(f"--{name}", type=float, metavar="X")
-    g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>)")
+    g.add_argument(
+        "--zones", type=int, default=0, metavar="N", help="number of no-fly zones (default: 0)"
+    )
+    g.add_argument(
+        "--zone-radius",
+        type=float,
+        nargs=2,
+        default=[1000.0, 5000.0],
+        metavar=("LOW", "HIGH"),
+        help="range of the zones' radii in metres (default: 1000 5000)",
+    )
+    g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>[-z<N>])")
     g.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN)
     g.add_argument("--quiet", action="store_true", help=WRITTEN_QUIET)
 
