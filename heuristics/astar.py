@@ -172,7 +172,8 @@ class _Search:
 
     def in_sphere(self, row: int, v: float, h: float, heading: Heading) -> list[Successor]:
         """The sparse expansion: the points inside the sphere the errors allow whose arrival,
-        by the chord and then (Problem 2) by the flown leg, the rule allows."""
+        by the chord and then (Problem 2) by the flown leg, the rule allows, over a leg that
+        enters no no-fly zone (the sphere is not the candidate arcs, so each leg is tested)."""
         assert self.tree is not None
         walk = self.walk
         radius = walk.reach(v, h)
@@ -190,6 +191,9 @@ class _Search:
                 if not flyable or not walk.arrive(m, walk.grow(v, d), walk.grow(h, d))[0]:
                     continue
             found.append((m, d, arrival))
+        if self.turning is None and walk.zones is not None and found:
+            open_ = walk.open_legs(row, [m for m, _, _ in found])
+            found = [f for f, ok in zip(found, open_) if ok]
         return found
 
     def expand(self, n: int) -> None:

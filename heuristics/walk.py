@@ -12,12 +12,19 @@ With a :class:`~uavplan.model.turning.Turning` (Problem 2) each leg is flown by 
 model's one-leg function from the heading the previous leg left (:meth:`ErrorWalk.fly`), so
 the length and the errors are those flown; a leg the paper's model cannot fly counts as one
 broken limit with excess 1.
+
+A leg that enters a no-fly zone (:mod:`uavplan.model.zones`, the test the checker makes: the
+straight leg, or under turning the leg flown) cannot be flown either, and counts the same.
+The heuristics' operators (mutation, crossover, the sparse sphere) build legs that are not
+candidate arcs, so the walk tests each one; straight legs are tested once per ordered pair.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+
+import numpy as np
 
 from ..model import Instance, Turning
 from ..model.flown_leg import LEG_FUNCTIONS
@@ -78,6 +85,23 @@ class ErrorWalk:
         self.v_limit: list[float] = self.rule.v_limit.tolist()
         self.h_limit: list[float] = self.rule.h_limit.tolist()
         self.widen = self.rule.bound_slack / self.delta
+        self.zones = instance.zone_set if instance.zones else None
+        self._blocked: dict[tuple[int, int], bool] = {}
+
+    def blocked(self, a: int, b: int, heading: Heading = None) -> bool:
+        """Whether the leg from row ``a`` to row ``b`` enters a no-fly zone: the straight leg,
+        or under turning the leg flown from ``heading`` (the checker's test)."""
+        zones = self.zones
+        if zones is None:
+            return False
+        pa, pb = self.instance.coords[a], self.instance.coords[b]
+        if self.turning is not None:
+            t = self.turning
+            return zones.first_blocking_flown(pa, heading, pb, t.radius, t.model) >= 0
+        hit = self._blocked.get((a, b))
+        if hit is None:
+            hit = self._blocked[(a, b)] = bool(zones.first_blocking(pa, pb)[0] >= 0)
+        return hit
 
     def leg(self, a: int, b: int) -> float:
         """Length (m) of the leg from row ``a`` to row ``b`` (the checker's operation order)."""
@@ -85,13 +109,26 @@ class ErrorWalk:
         dx, dy, dz = pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]
         return math.sqrt(dx * dx + dy * dy + dz * dz)
 
+    def open_legs(self, a: int, heads: list[int]) -> list[bool]:
+        """Whether each straight leg from row ``a`` to a row of ``heads`` enters no no-fly
+        zone (:meth:`blocked` for many legs at once)."""
+        if self.zones is None:
+            return [True] * len(heads)
+        coords = self.instance.coords
+        rows = np.asarray(heads, dtype=np.int64)
+        hit = self.zones.blocked(np.broadcast_to(coords[a], (rows.size, 3)), coords[rows])
+        for b, h in zip(heads, hit.tolist()):
+            self._blocked[(a, b)] = h
+        return [not h for h in hit.tolist()]
+
     def fly(self, a: int, b: int, heading: Heading) -> tuple[float, Heading, bool]:
         """Fly the leg from row ``a`` to row ``b`` starting on ``heading``: the flown length,
-        the heading on arrival, and whether the leg can be flown (straight legs: always)."""
+        the heading on arrival, and whether the leg can be flown (straight legs: unless it
+        enters a no-fly zone)."""
         if self._fly is None or self.turning is None:
-            return self.leg(a, b), None, True
+            return self.leg(a, b), None, not self.blocked(a, b)
         leg = self._fly(self.xyz[a], heading, self.xyz[b], self.turning.radius)
-        return leg.length, leg.heading, leg.flyable
+        return leg.length, leg.heading, leg.flyable and not self.blocked(a, b, heading)
 
     def arrive(self, row: int, v: float, h: float) -> tuple[bool, float, float]:
         """Whether errors ``(v, h)`` on arrival at ``row`` are allowed, and the errors after."""
