@@ -82,6 +82,15 @@ def within_margin(
     return True
 
 
+def enters_zone(instance: Instance, rows: Sequence[int]) -> bool:
+    """Whether a straight leg of the path ``rows`` enters a no-fly zone of ``instance``."""
+    if not instance.zones or len(rows) < 2:
+        return False
+    at = np.asarray(rows, dtype=np.int64)
+    coords = instance.coords
+    return bool(instance.zone_set.blocked(coords[at[:-1]], coords[at[1:]]).any())
+
+
 class MilpRun:
     """One MILP run: the model on a backend, the incumbents, and the log of solves.
 
@@ -197,7 +206,10 @@ class MilpRun:
                 self.known.append(report)
                 return s
             margin = 2.0 * self.instance.rule.milp_margin
-            if not within_margin(self.instance, rows, margin, self.failure_cap):
+            # A leg into a no-fly zone is no margin case: the zones leave the arc set itself.
+            if enters_zone(self.instance, rows) or not within_margin(
+                self.instance, rows, margin, self.failure_cap
+            ):
                 raise CheckerRejected(
                     f"the MILP on {self.backend_name} returned path {ids} that the checker "
                     f"rejects: {report.first_violation}"
