@@ -8,7 +8,9 @@ document :func:`certificate_of` builds is validated against it before it is writ
   ``sha256``, the digest of the instance's canonical text (:func:`instance_digest`: the
   project's own format with an empty name, so the points and every parameter, and nothing
   else); ``file_sha256``, the digest of the input file's bytes when it was read from a file;
-  the point count; every parameter; the turning (Problem 2) and correction model (Problem 3).
+  the point count; every parameter; the no-fly zones (``zones``: each as its own-format
+  table, :func:`~uavplan.model.zones.zone_to_dict`, so that a third party can test every leg
+  against them); the turning (Problem 2) and correction model (Problem 3).
 - ``software``: the package's, Python's and every solver's version.
 - ``solve``: problem, method, objective, backend, formulation, every option the method ran
   with, the time limit, and the start and end times (UTC, ISO 8601) and runtime.
@@ -39,6 +41,7 @@ from ..model import Instance
 from ..model.files import atomic_path
 from ..model.own_format import own_text
 from ..model.strict_json import finite
+from ..model.zones import zone_to_dict
 from .result import Result
 from .task import Task
 
@@ -58,7 +61,8 @@ class CertificateError(ValueError):
 def instance_digest(instance: Instance) -> str:
     """The SHA-256 (hex) of ``instance``'s canonical text: the own format with an empty name.
 
-    It covers the ids, coordinates, kinds, unreliable flags and every parameter, written by
+    It covers the ids, coordinates, kinds, unreliable flags, every parameter and the no-fly
+    zones (the own format's ``zone`` lines), written by
     ``repr`` so that every double counts to its last bit, and not the name, which a loader
     derives from a file name.
     """
@@ -199,6 +203,7 @@ def _instance_block(
         "file_sha256": file_digest(path) if from_file and path is not None else None,
         "points": instance.n,
         "parameters": instance.params.as_dict(),
+        "zones": [zone_to_dict(z) for z in instance.zones],
         "turning": None if result.turning is None else result.turning.as_dict(),
         "reliability": None if result.reliability is None else result.reliability.as_dict(),
     }

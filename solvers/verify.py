@@ -3,9 +3,10 @@
 :func:`verify` takes a certificate and the instance it claims to answer (by default, loaded
 from the certificate's ``source`` with the certificate's parameters) and checks every claim:
 
-1. the instance: its canonical SHA-256 must be the certificate's, so the points and every
-   parameter are those certified (a file whose bytes differ but whose content is the same, a
-   converted copy for example, is noted, not refused);
+1. the instance: its canonical SHA-256 must be the certificate's, so the points, every
+   parameter and the no-fly zones are those certified (a file whose bytes differ but whose
+   content is the same, a converted copy for example, is noted, not refused), and the zones
+   the certificate lists must be the instance's, zone by zone;
 2. every front point, through :func:`uavplan.check` under the certificate's problem, turning
    and correction model: the path is feasible; the corrections, the length, the probability
    and its exact fraction, and every waypoint are the checker's own, to the last bit; the gap
@@ -28,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 from ..model import Instance, InstanceError, Reliability, Turning, check, load
+from ..model.zones import as_zones, zone_to_dict
 from .certificate import CertificateError, file_digest, instance_digest
 from .certify import same_values, values
 from .registry import CERTIFIERS, options_of
@@ -149,10 +151,12 @@ def _instance(
                     "compared below"
                 )
     if instance_digest(inst) != block["sha256"]:
-        why = "the points or the parameters are not those certified"
+        why = "the points, the parameters or the no-fly zones are not those certified"
         changed = _changed_parameters(given, block)
         if changed:
             why += f" ({where} has {changed})"
+        elif _zones_differ(inst, block):
+            why = f"its no-fly zones are not those certified{_zones_differ(inst, block)}"
         verdict.failures.append(
             f"instance: the SHA-256 of {where} under the certificate's parameters is "
             f"{instance_digest(inst)[:16]}..., the certificate's {block['sha256'][:16]}...: {why}"
@@ -162,6 +166,12 @@ def _instance(
         verdict.failures.append(
             f"instance: {inst.n} points, the certificate says {block['points']}"
         )
+    listed = _zones_differ(inst, block)
+    if listed:
+        verdict.failures.append(
+            f"instance: the certificate's no-fly zones are not the instance's{listed}"
+        )
+        return None
     verdict.checked.append(f"instance {where}: SHA-256 {block['sha256'][:16]}... matches")
     return inst
 
@@ -179,6 +189,25 @@ def _changed_parameters(given: Instance | str | None, block: dict[str, Any]) -> 
     return ", ".join(
         f"{k} = {own[k]!r}, not {v!r}" for k, v in block["parameters"].items() if own.get(k) != v
     )
+
+
+def _zones_differ(inst: Instance, block: dict[str, Any]) -> str:
+    """Where the zones the certificate lists differ from the instance's (``": zone 3 is ..."``),
+    ``""`` if they are the same or the certificate lists none (one written before zones)."""
+    listed = block.get("zones")
+    if listed is None:
+        return ""
+    try:
+        zones = as_zones(listed)
+    except ValueError as exc:
+        return f": {exc}"
+    if zones == inst.zones:
+        return ""
+    if len(zones) != len(inst.zones):
+        return f": {len(zones)} zones listed, the instance has {len(inst.zones)}"
+    k = next(k for k, (a, b) in enumerate(zip(zones, inst.zones)) if a != b)
+    ours, theirs = zone_to_dict(zones[k]), zone_to_dict(inst.zones[k])
+    return f": zone {k} is listed as {ours}, the instance's is {theirs}"
 
 
 def _is_file(source: str) -> bool:
