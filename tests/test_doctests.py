@@ -17,6 +17,7 @@ ENTRY_POINTS = {
     "uavplan.model.checker": ["check"],
     "uavplan.compare": ["compare"],
     "uavplan.plotting.paths": ["trajectory", "error_profile", "turn_geometry"],
+    "uavplan.plotting.plan": ["plan_view"],
     "uavplan.plotting.fronts": ["pareto_front", "probability_front"],
     "uavplan.plotting.convergence": ["convergence"],
     "uavplan.plotting.style": ["save"],

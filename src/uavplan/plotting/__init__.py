@@ -1,4 +1,5 @@
-"""Figures: 3-D trajectories, error sawtooth, Pareto fronts, GA convergence, turning legs.
+"""Figures: 3-D trajectories, plan views, error sawtooth, Pareto fronts, GA convergence, turning
+legs; an instance's no-fly zones drawn in the trajectories and plan views (:mod:`.zones`).
 
 Every function draws on a :class:`matplotlib.figure.Figure` in the package's one style
 (:mod:`.style`) and returns it, so a notebook shows it inline; outside a notebook
@@ -23,6 +24,7 @@ from .paths import (
     trajectory,
     turn_geometry,
 )
+from .plan import plan_view
 from .style import DPI, FORMATS, SIZES, ShowableFigure, check_format, save
 from .summary import MAX_PROFILES, paths_figure, plot_paths
 
@@ -41,6 +43,7 @@ __all__ = [
     "pareto_front",
     "path_label",
     "paths_figure",
+    "plan_view",
     "plot_paths",
     "probability_front",
     "sawtooth",

@@ -13,15 +13,26 @@ units. Colours are the package's (:mod:`.style`).
 
 from __future__ import annotations
 
+import html
 from collections.abc import Sequence
-from typing import Any, Protocol
+from typing import Any
 
-import numpy as np
 import plotly.graph_objects as go
 
 from ..model import CheckReport, Instance, Kind, Parameters
+from ..model.zones import Zone
 from .paths import flown_polyline, path_label, sawtooth
 from .style import EXACT, HORIZONTAL, KIND_COLOURS, KIND_LABELS, SERIES, UNRELIABLE, VERTICAL
+from .zones import (
+    LEGIBLE,
+    ZONE_COLOUR,
+    ZONE_GID,
+    ZONE_OPACITY,
+    segments_for,
+    z_range,
+    zone_label,
+    zone_mesh,
+)
 
 PATH_META = "front point"
 """The ``meta`` of each path's trace in :func:`trajectories_3d` and :func:`sawtooth_figure`,
@@ -29,15 +40,6 @@ so that a page or a test can tell the paths from the points and the limits."""
 
 FONT = "system-ui, -apple-system, 'Segoe UI', Roboto, Helvetica, Arial, sans-serif"
 """The fonts the figures ask for: the system's own, so that nothing is fetched."""
-
-
-class Zone(Protocol):
-    """A no-fly zone as :func:`trajectories_3d` draws it: a name and the vertices (m) of a
-    convex volume, shape ``(k, 3)``. Instances hold no zones today; an instance that gains a
-    ``zones`` attribute of such objects has them drawn without further change."""
-
-    name: str
-    vertices: np.ndarray
 
 
 def colour_of(index: int) -> str:
@@ -82,8 +84,11 @@ def trajectories_3d(
     unreliable
         Mark the unreliable points (default: when a report is of Problem 3).
     zones
-        No-fly zones to draw as translucent convex volumes (default: the instance's ``zones``
-        attribute, if it has one; none today).
+        No-fly zones to draw as translucent surfaces, one ``Mesh3d`` trace each (``meta``
+        :data:`~uavplan.plotting.zones.ZONE_GID`), whose hover names the zone as the checker
+        does and describes it (default: the instance's ``zones``; ``()`` draws none). At most
+        :data:`~uavplan.plotting.zones.LEGIBLE` zones have a legend entry each; more share
+        one. A cylinder unbounded below or above is cut off at the figure's height range.
 
     Returns
     -------
@@ -98,14 +103,9 @@ def trajectories_3d(
         raise ValueError(f"labels: {len(labels)} given for {len(reports)} paths")
     if unreliable is None:
         unreliable = any(r.problem == 3 for r in reports)
-    if zones is None:
-        zones = tuple(getattr(instance, "zones", ()))
     fig = go.Figure()
-    for zone in zones:
-        x, y, z = (np.asarray(zone.vertices, dtype=float) / 1000.0).T
-        fig.add_trace(go.Mesh3d(x=x, y=y, z=z, alphahull=0, opacity=0.25, color="#e31a1c",
-                                name=f"no-fly zone {zone.name}", showlegend=True,
-                                meta="no-fly zone"))  # fmt: skip
+    for trace in zone_traces(instance, instance.zones if zones is None else tuple(zones)):
+        fig.add_trace(trace)
     _points_3d(fig, instance, unreliable)
     for i, report in enumerate(reports):
         label = labels[i] if labels is not None else path_label(report)
@@ -129,6 +129,31 @@ def trajectories_3d(
         "aspectmode": "manual", "aspectratio": {"x": 1.0, "y": 1.0, "z": 0.5},
     })  # fmt: skip
     return fig
+
+
+def zone_traces(instance: Instance, zones: Sequence[Zone]) -> list[go.Mesh3d]:
+    """One translucent ``Mesh3d`` per zone (km), hover naming the zone and describing it."""
+    heights = z_range(instance, zones)
+    segments = segments_for(len(zones))
+    each = len(zones) <= LEGIBLE
+    traces = []
+    for k, zone in enumerate(zones):
+        vertices, tris = zone_mesh(zone, heights, segments)
+        x, y, z = (vertices / 1000.0).T
+        name = zone_label(k, zone)
+        traces.append(go.Mesh3d(
+            x=x, y=y, z=z, i=tris[:, 0], j=tris[:, 1], k=tris[:, 2], color=ZONE_COLOUR,
+            opacity=ZONE_OPACITY, flatshading=True, meta=ZONE_GID,
+            name=name if each else f"no-fly zones ({len(zones)})",
+            legendgroup=name if each else "no-fly zones", showlegend=each or k == 0,
+            hovertemplate=f"{html_text(name)}: {html_text(zone.describe())}<extra></extra>",
+        ))  # fmt: skip
+    return traces
+
+
+def html_text(text: str) -> str:
+    """``text`` safe in a plotly hover template: its markup characters and ``%{`` escaped."""
+    return html.escape(text).replace("%", "&#37;").replace("{", "&#123;")
 
 
 def _points_3d(fig: go.Figure, instance: Instance, unreliable: bool) -> None:
@@ -324,9 +349,9 @@ __all__ = [
     "FONT",
     "LIMITS",
     "PATH_META",
-    "Zone",
     "colour_of",
     "front_figure",
     "sawtooth_figure",
     "trajectories_3d",
+    "zone_traces",
 ]

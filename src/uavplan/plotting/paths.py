@@ -2,7 +2,8 @@
 
 A Problem 2 path (a report of ``check(..., problem=2)``) is drawn as flown: each leg's turning
 arc, then its straight part (:func:`flown_pieces`). The paper's turning model has no
-geometry -- only a length -- so its legs are drawn as chords.
+geometry -- only a length -- so its legs are drawn as chords. An instance's no-fly zones are
+drawn as translucent surfaces (:mod:`.zones`).
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ from matplotlib.figure import Figure
 
 from ..model import CheckReport, Instance, Kind
 from ..model.flown_leg import FlownLeg, arc_points, turn_leg
+from ..model.zones import Zone
 from .style import (
     EXACT,
     HORIZONTAL,
@@ -27,6 +29,7 @@ from .style import (
     new_axes,
     styled,
 )
+from .zones import draw_zones
 
 
 def sawtooth(report: CheckReport) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -101,9 +104,10 @@ def trajectory(
     labels: Sequence[str] | None = None,
     title: str | None = None,
     unreliable: bool | None = None,
+    zones: Sequence[Zone] | None = None,
     ax: Any = None,
 ) -> Figure:
-    """Draw the points by kind and each checked path as flown, in 3-D (km).
+    """Draw the points by kind, the no-fly zones and each checked path as flown, in 3-D (km).
 
     Parameters
     ----------
@@ -118,6 +122,11 @@ def trajectory(
         Axes title (default: the instance's name).
     unreliable
         Ring the unreliable points (default: when a report is of Problem 3).
+    zones
+        No-fly zones to draw as translucent surfaces, numbered (and named) beside them when
+        there are at most :data:`~uavplan.plotting.zones.LEGIBLE` (default: the instance's
+        ``zones``; ``()`` draws none). A cylinder unbounded below or above is cut off at the
+        figure's height range (:func:`~uavplan.plotting.zones.z_range`).
     ax
         A 3-D axes to draw into; by default a new figure of size ``SIZES["trajectory"]``.
 
@@ -147,6 +156,7 @@ def trajectory(
     if unreliable is None:
         unreliable = any(r.problem == 3 for r in reports)
     _points(ax, instance, unreliable)
+    draw_zones(ax, instance, instance.zones if zones is None else tuple(zones))
     arcs_labelled = False
     for i, report in enumerate(reports):
         colour = EXACT if i == 0 else SERIES[(i - 1) % len(SERIES)]

@@ -48,6 +48,7 @@ SIZES = {
     "front3d": (7.0, 5.5),
     "convergence": (7.0, 4.0),
     "turn": (6.0, 5.0),
+    "plan": (7.0, 5.0),
 }
 DPI = 110
 FORMATS = (".png", ".svg", ".pdf")

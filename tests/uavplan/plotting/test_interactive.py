@@ -1,10 +1,9 @@
 """Tests of the interactive (plotly) figures: one trace per path, the limits, the hooks."""
 
-from dataclasses import dataclass
-
 import numpy as np
 import pytest
 
+import uavplan
 from uavplan.plotting.interactive import (
     LIMITS,
     PATH_META,
@@ -12,14 +11,6 @@ from uavplan.plotting.interactive import (
     sawtooth_figure,
     trajectories_3d,
 )
-
-
-@dataclass
-class Box:
-    """A no-fly zone as an instance might one day hold it."""
-
-    name: str
-    vertices: np.ndarray
 
 
 def test_one_line_per_path_and_the_points_by_kind(dataset1, drawn):
@@ -35,11 +26,13 @@ def test_one_line_per_path_and_the_points_by_kind(dataset1, drawn):
 
 
 def test_zones_are_drawn_when_given(dataset1, drawn):
-    """The no-fly-zone hook draws each zone as one translucent volume."""
-    cube = np.array([[x, y, z] for x in (0, 1e4) for y in (0, 1e4) for z in (0, 2e3)])
-    fig = trajectories_3d(dataset1, [drawn["front"][0].report], zones=[Box("test", cube)])
+    """Zones given to the figure are drawn, each as one translucent volume, over the
+    instance's own (here none)."""
+    box = uavplan.Box(0, 0, 0, 1e4, 1e4, 2e3, name="test")
+    fig = trajectories_3d(dataset1, [drawn["front"][0].report], zones=[box])
     (zone,) = [t for t in fig.data if t.meta == "no-fly zone"]
-    assert zone.type == "mesh3d" and zone.name == "no-fly zone test"
+    assert zone.type == "mesh3d" and zone.name == "no-fly zone 0 'test'"
+    assert (len(zone.x), len(zone.i)) == (8, 12)
     assert not [t for t in trajectories_3d(dataset1).data if t.meta == "no-fly zone"]
 
 

@@ -49,6 +49,7 @@ def figures(instance, drawn):
         "front3d": plotting.probability_front(drawn["tradeoff"]),
         "convergence": plotting.convergence(drawn["runs"], target=0.7),
         "turn": plotting.turn_geometry((0, 0, 0), (1, 0, 0), (300, 250, 50), 200.0),
+        "plan": plotting.plan_view(instance, p1),
     }
 
 
