@@ -4,7 +4,8 @@
 
 - the front (corrections against length), each point clickable;
 - every front path in rotatable 3-D, with the correction points by kind (the unreliable ones
-  marked in Problem 3; no-fly zones where an instance has them);
+  marked in Problem 3) and the instance's no-fly zones as translucent surfaces, each hover
+  naming its zone as the checker does, with a table of the zones below;
 - the error sawtooth of the selected path (vertical and horizontal error along the flown
   length) against the limits α1, α2, β1, β2 and θ, and its per-leg table
   (:meth:`CheckReport.table <uavplan.model.check_report.CheckReport.table>`);
@@ -166,7 +167,7 @@ def report_html(
         f'<p class="lead">{html.escape(_lead(result))}</p>',
     ]
     if result.front:
-        parts += _figure_blocks(figures, labels)
+        parts += _figure_blocks(figures, labels, _zone_table(instance))
         parts += _leg_tables(reports)
     else:
         parts.append("<p><strong>No path.</strong> The answer holds no front point.</p>")
@@ -187,7 +188,25 @@ def _lead(result: Result) -> str:
     )
 
 
-def _figure_blocks(figures: dict[str, Any], labels: list[str]) -> list[str]:
+def _zone_table(instance: Instance) -> list[str]:
+    """The instance's no-fly zones, numbered as the checker names them (none: nothing)."""
+    if not instance.zones:
+        return []
+    from .plotting.zones import zone_label
+
+    rows = "".join(
+        f'<tr><td>{k}</td><td class="text">{html.escape(zone_label(k, zone))}</td>'
+        f'<td class="text">{html.escape(zone.describe())}</td></tr>'
+        for k, zone in enumerate(instance.zones)
+    )
+    head = '<tr><th>zone</th><th class="text">name</th><th class="text">shape</th></tr>'
+    return [
+        '<p class="lead">No-fly zones (open sets: a path may touch a zone, not enter it):</p>',
+        f'<table class="zones">{head}{rows}</table>',
+    ]
+
+
+def _figure_blocks(figures: dict[str, Any], labels: list[str], zones: list[str]) -> list[str]:
     def div(element_id: str) -> str:
         return f'<div class="figure" id="{element_id}" data-figure="{element_id}-data"></div>'
 
@@ -201,6 +220,7 @@ def _figure_blocks(figures: dict[str, Any], labels: list[str]) -> list[str]:
         "<h2>The paths in 3-D</h2>",
         '<p class="lead">Drag to turn, scroll to zoom; click a legend entry to hide it.</p>',
         div("fig-3d"),
+        *zones,
         "<h2>Errors along the selected path</h2>",
         f'<p><label for="path-select">path</label><select id="path-select">{options}</select></p>',
         div("fig-sawtooth"),
@@ -235,6 +255,7 @@ def _provenance(doc: dict[str, Any], rebuilt: bool) -> list[str]:
         _row("SHA-256 of the file", inst["file_sha256"], code=True),
         _row("points", inst["points"]),
         _row("parameters", params),
+        _row("no-fly zones", len(inst.get("zones") or [])),
     ]
     if inst["turning"] is not None:
         rows.append(_row("turning", json.dumps(inst["turning"])))

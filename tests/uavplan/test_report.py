@@ -148,6 +148,28 @@ def test_problem_3_marks_the_unreliable_points(dataset1):
     assert len(values(marked, "x")) == int(dataset1.unreliable.sum())
 
 
+def test_the_zones_are_drawn_and_listed(dataset1):
+    """A report of an instance with zones draws each as a mesh and lists it; one without has
+    no zone trace and no zone table."""
+    zones = [
+        uavplan.Sphere(54866, 54809, 8552, 1500, name="sphere"),
+        uavplan.Cylinder(67858, 55271, 800),
+    ]
+    inst = dataset1.with_zones(zones)
+    text = uavplan.report_html(inst, uavplan.solve(inst))
+    fig = islands(text)["fig-3d-data"]
+    meshes = [t for t in fig["data"] if t.get("meta") == "no-fly zone"]
+    assert [(t["type"], t["name"]) for t in meshes] == [
+        ("mesh3d", "no-fly zone 0 'sphere'"),
+        ("mesh3d", "no-fly zone 1"),
+    ]
+    assert "cylinder at (67858, 55271) of radius 800 m" in meshes[1]["hovertemplate"]
+    assert '<table class="zones">' in text and "<th>no-fly zones</th><td>2</td>" in text
+    plain = uavplan.report_html(dataset1, uavplan.solve(dataset1))
+    assert not [t for t in islands(plain)["fig-3d-data"]["data"] if t.get("meta") == "no-fly zone"]
+    assert '<table class="zones">' not in plain and "<th>no-fly zones</th><td>0</td>" in plain
+
+
 def test_a_bad_suffix_is_refused_before_drawing(dataset1, tmp_path):
     """Only .html is written; anything else is an OutputError and nothing appears."""
     result = uavplan.solve(dataset1)
