@@ -21,12 +21,13 @@ EXPECTED = [
     "4-turning-radius.ipynb",
     "5-unreliable-corrections.ipynb",
     "6-auditing-the-paper.ipynb",
+    "7-no-fly-zones.ipynb",
 ]
 NOTEBOOKS = sorted(FOLDER.glob("*.ipynb"))
 
 
-def test_the_six_notebooks_are_there():
-    """notebooks/ holds exactly the six teaching notebooks, in reading order."""
+def test_the_seven_notebooks_are_there():
+    """notebooks/ holds exactly the seven teaching notebooks, in reading order."""
     assert [p.name for p in NOTEBOOKS] == EXPECTED
 
 
