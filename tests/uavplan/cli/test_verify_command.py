@@ -31,8 +31,8 @@ def test_a_certificate_verifies_and_three_tampered_copies_fail(run_cli, certific
         (lambda d: d["front"][0]["path"].__setitem__(2, 250),
          "FAILED: front point 1 (8 corrections): the path is infeasible: "),
         (lambda d: d["instance"]["parameters"].__setitem__("alpha1", 30.0),
-         "the points or the parameters are not those certified (dataset1 has alpha1 = 25.0, "
-         "not 30.0)\n"),
+         "the points, the parameters or the no-fly zones are not those certified (dataset1 "
+         "has alpha1 = 25.0, not 30.0)\n"),
         (lambda d: d["front"][1].__setitem__("length", 103000.0),
          "FAILED: front point 2 (9 corrections): length is 103000.0, the checker's 103516.88"),
     ]  # fmt: skip
