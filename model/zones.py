@@ -447,6 +447,12 @@ def arc_blocked(
 
 # ---------------------------------------------------------------------------------------------
 
+_CHUNK = 1 << 16
+"""Pairs (leg, zone) tested at once: arrays that stay in cache, never one the size of all."""
+
+_ALL_PAIRS = 8
+"""Up to this many zones every leg is paired with every zone, without the tree."""
+
 
 @dataclass(frozen=True, eq=False)
 class ZoneSet:
@@ -488,27 +494,81 @@ class ZoneSet:
         self, p: np.ndarray, q: np.ndarray, reach: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """Pairs (leg, zone) that a flight of at most ``reach`` metres from ``p`` to ``q`` might
-        enter: every other pair certainly does not (each point X of such a flight has
-        ``|P - X| + |X - Q| <= reach``, so lies within ``reach / 2`` of the midpoint)."""
+        enter: every other pair certainly does not.
+
+        Each point X of such a flight has ``|P - X| + |X - Q| <= reach``, so lies within
+        ``cap = max(sqrt(reach^2 - d^2) / 2, reach - d)`` of the segment PQ (``d = |PQ|``; the
+        first term where X projects onto the segment, the second beyond an end): a pair is
+        kept iff the zone's horizontal disc comes within ``cap`` of the segment's horizontal
+        projection and its heights within ``cap`` of the segment's, both widened against
+        rounding. Straight legs (``reach = d``) have ``cap`` about 0. The pairs to test are
+        found with the k-d tree, queried from points along each leg's projection: pieces
+        short enough that each piece's ball holds about one zone centre (one piece per leg
+        when the zones are sparse), found tree against tree
+        (:meth:`scipy.spatial.cKDTree.sparse_distance_matrix`).
+        """
         p, q = np.atleast_2d(np.asarray(p, dtype=float)), np.atleast_2d(np.asarray(q, dtype=float))
-        reach = np.broadcast_to(np.asarray(reach, dtype=float), (p.shape[0],))
+        n = p.shape[0]
+        reach = np.broadcast_to(np.asarray(reach, dtype=float), (n,))
         none = np.empty(0, dtype=np.int64)
-        if not self.zones or p.shape[0] == 0:
+        if not self.zones or n == 0:
             return none, none
         ext = self._extents
-        mid = 0.5 * (p + q)
-        half = 0.5 * reach * (1.0 + 1e-9) + 1e-9
-        found = self._tree.query_ball_point(mid[:, :2], half + float(ext[:, 2].max()))
-        sizes = np.fromiter((len(f) for f in found), dtype=np.int64, count=len(found))
-        if not sizes.sum():
-            return none, none
-        legs = np.repeat(np.arange(len(found)), sizes)
-        zones = np.concatenate([np.asarray(f, dtype=np.int64) for f in found if f])
-        gap = np.hypot(mid[legs, 0] - ext[zones, 0], mid[legs, 1] - ext[zones, 1])
-        keep = gap <= half[legs] + ext[zones, 2]
-        keep &= mid[legs, 2] - half[legs] <= ext[zones, 4]
-        keep &= mid[legs, 2] + half[legs] >= ext[zones, 3]
-        return legs[keep], zones[keep]
+        d = q - p
+        chord = np.sqrt((d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2])
+        wide = np.maximum(reach * (1.0 + 1e-9) + 1e-9, chord)
+        cap = np.maximum(0.5 * np.sqrt(wide * wide - chord * chord), wide - chord)
+        span = np.abs(ext[:, :2]).max() + np.abs(p).max() + np.abs(q).max() + float(wide.max())
+        cap = cap + 1e-7 * (1.0 + span)  # far above the rounding of the distances below
+        legs, zones = self._near(p, d, cap)
+        out_l, out_z = [none], [none]
+        for a in range(0, legs.size, _CHUNK):
+            lg, zn = legs[a : a + _CHUNK], zones[a : a + _CHUNK]
+            dx, dy = d[lg, 0], d[lg, 1]
+            wx, wy = ext[zn, 0] - p[lg, 0], ext[zn, 1] - p[lg, 1]
+            ll = dx * dx + dy * dy
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t = np.where(ll > 0.0, (wx * dx + wy * dy) / ll, 0.0)
+            t = np.clip(t, 0.0, 1.0)
+            c = cap[lg]
+            keep = np.hypot(wx - t * dx, wy - t * dy) <= c + ext[zn, 2]
+            keep &= np.minimum(p[lg, 2], q[lg, 2]) - c <= ext[zn, 4]
+            keep &= np.maximum(p[lg, 2], q[lg, 2]) + c >= ext[zn, 3]
+            out_l.append(lg[keep])
+            out_z.append(zn[keep])
+        return np.concatenate(out_l), np.concatenate(out_z)
+
+    def _near(self, p: np.ndarray, d: np.ndarray, cap: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pairs (leg, zone), sorted, among which are all those whose zone's horizontal disc
+        comes within ``cap`` of the leg's horizontal projection ``p + t d``."""
+        ext = self._extents
+        n, k = p.shape[0], len(self.zones)
+        if k <= _ALL_PAIRS or (n == 1 and k <= 8 * _ALL_PAIRS):
+            return np.repeat(np.arange(n), k), np.tile(np.arange(k), n)
+        from scipy.spatial import cKDTree
+
+        rho = float(ext[:, 2].max())
+        lh = np.hypot(d[:, 0], d[:, 1])
+        lo, hi = ext[:, :2].min(axis=0) - rho, ext[:, :2].max(axis=0) + rho
+        density = k / max(float(np.prod(hi - lo)), 1.0)
+        # a piece's ball holds about one zone centre: pi (l/2 + reach)^2 density = 1
+        fill = 2.0 / math.sqrt(math.pi * density)
+        step = max(fill, 2.0 * (rho + float(cap.max())), float(lh.max()) / 256.0, 1e-3)
+        pieces = np.maximum(np.ceil(lh / step).astype(np.int64), 1)
+        leg_of = np.repeat(np.arange(n), pieces)
+        first = np.cumsum(pieces) - pieces
+        f = (np.arange(leg_of.size) - first[leg_of] + 0.5) / pieces[leg_of]
+        mids = p[leg_of, :2] + f[:, None] * d[leg_of, :2]
+        ball = 0.5 * float((lh / pieces).max()) + float(cap.max()) + rho
+        found = cKDTree(mids).sparse_distance_matrix(
+            self._tree, ball * (1.0 + 1e-9) + 1e-6, output_type="ndarray"
+        )
+        key = np.sort(leg_of[found["i"]] * k + found["j"].astype(np.int64))
+        if pieces.max() > 1:  # a zone near two pieces of a leg: once (np.unique is slower)
+            fresh = np.ones(key.size, dtype=bool)
+            fresh[1:] = key[1:] != key[:-1]
+            key = key[fresh]
+        return key // k, key % k
 
     def first_blocking(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
         """For straight legs from rows of ``p`` to rows of ``q``: the lowest number of a zone
@@ -523,17 +583,24 @@ class ZoneSet:
         if legs.size == 0:
             return out
         first = np.full(p.shape[0], len(self.zones), dtype=np.int64)
-        shape_of = np.array([SHAPES.index(z.shape) for z in self.zones])
-        for s, shape in enumerate(SHAPES):
-            pick = shape_of[zones] == s
-            if not pick.any():
-                continue
-            numbers, rows = self._by_shape[shape]
-            slot = np.searchsorted(numbers, zones[pick])
-            hit = _SEGMENT_TESTS[shape](p[legs[pick]], q[legs[pick]], rows[slot])
-            np.minimum.at(first, legs[pick][hit], zones[pick][hit])
+        shape_of = self._shape_of
+        for a in range(0, legs.size, _CHUNK):
+            lg, zn = legs[a : a + _CHUNK], zones[a : a + _CHUNK]
+            for s, shape in enumerate(SHAPES):
+                pick = shape_of[zn] == s
+                if not pick.any():
+                    continue
+                numbers, rows = self._by_shape[shape]
+                slot = np.searchsorted(numbers, zn[pick])
+                hit = _SEGMENT_TESTS[shape](p[lg[pick]], q[lg[pick]], rows[slot])
+                np.minimum.at(first, lg[pick][hit], zn[pick][hit])
         out[first < len(self.zones)] = first[first < len(self.zones)]
         return out
+
+    @cached_property
+    def _shape_of(self) -> np.ndarray:
+        """The shape number (in :data:`SHAPES`) of every zone."""
+        return np.array([SHAPES.index(z.shape) for z in self.zones], dtype=np.int64)
 
     def blocked(self, p: np.ndarray, q: np.ndarray) -> np.ndarray:
         """Whether each straight leg from a row of ``p`` to a row of ``q`` enters a zone."""

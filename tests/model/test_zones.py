@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from uavplan.model import InstanceError, load
+from uavplan.model.flown_leg import turn_leg
 from uavplan.model.generator import generate
 from uavplan.model.own_format import own_text, parse_own
 from uavplan.model.zones import (
@@ -130,6 +131,19 @@ def test_leg_order_and_lowest_zone() -> None:
     assert ZoneSet(()).first_blocking(p, q).tolist() == [-1] * 4
 
 
+def test_legs_far_from_every_zone() -> None:
+    """Legs near no zone get no candidates and -1, with few zones and with many (through the
+    tree), one leg and many."""
+    for count in (3, 50):
+        zones = ZoneSet(tuple(Sphere(1e5 + 10.0 * k, 0.0, 0.0, 1.0) for k in range(count)))
+        p, q = np.array([[0.0, 0.0, 0.0], [5.0, 5.0, 5.0]]), np.array([[9.0, 0.0, 0.0], [0, 0, 0]])
+        for rows in (slice(0, 1), slice(0, 2)):
+            legs, near = zones.candidates(p[rows], q[rows], np.array([9.0, 9.0])[rows])
+            assert legs.size == near.size == 0
+            assert zones.first_blocking(p[rows], q[rows]).tolist() == [-1] * len(p[rows])
+        assert zones.first_blocking_flown(p[0], (0.0, 1.0, 0.0), q[0], 100.0, "geometric") == -1
+
+
 # ---------------------------------------------------------------------------------------------
 # The index never changes an answer
 
@@ -219,6 +233,43 @@ def test_candidates_cover_every_block() -> None:
         rows = np.broadcast_to(np.array([_row(z)], float), (p.shape[0], len(_row(z))))
         for leg in np.flatnonzero(_SEGMENT_TESTS[z.shape](p, q, rows)).tolist():
             assert (leg, k) in pairs
+
+
+def flown_by_loop(zones: tuple, p, u, q, radius: float) -> int:
+    """The lowest zone the geometric turning leg enters, every zone tested (no index)."""
+    leg = turn_leg(tuple(p), tuple(u), tuple(q), radius)
+    if leg.centre is None or leg.arc == 0.0:
+        tangent, e2 = np.asarray(p), None
+    else:
+        e2 = (np.asarray(leg.centre) - p) / radius
+        tangent = p + math.sin(leg.angle) * radius * u + (1.0 - math.cos(leg.angle)) * radius * e2
+    for k, zone in enumerate(zones):
+        if e2 is not None and arc_blocked(zone, p, u, e2, radius, leg.angle):
+            return k
+        rows = np.array([_row(zone)], float)
+        if _SEGMENT_TESTS[zone.shape](tangent[None, :], np.asarray(q)[None, :], rows)[0]:
+            return k
+    return -1
+
+
+@pytest.mark.parametrize("seed", range(2))
+def test_index_changes_no_flown_answer(seed: int) -> None:
+    """first_blocking_flown with its prefilter equals the loop over every zone on random
+    turning legs among hundreds of zones of a size comparable to the turn."""
+    rng = np.random.default_rng(seed)
+    zones = random_zones(rng, 400, 20_000.0)
+    index = ZoneSet(zones)
+    hits = 0
+    for _ in range(150):
+        p = rng.uniform(0.0, 20_000.0, 3)
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+        q = p + rng.normal(0.0, 1.0, 3) * rng.uniform(100.0, 8000.0)
+        radius = float(rng.uniform(100.0, 2000.0))
+        got = index.first_blocking_flown(p, u, q, radius, "geometric")
+        assert got == flown_by_loop(zones, p, u, q, radius)
+        hits += got >= 0
+    assert 15 < hits < 135
 
 
 # ---------------------------------------------------------------------------------------------
