@@ -19,6 +19,20 @@ the same points. Per row:
 
 Each time is the least of ``--repeat`` runs, after one warm-up build and search.
 
+Measured in one run (``--repeat 5 --baseline 1e64533``, the zones before their prefilter
+tested the segment itself) on the shared 2-core machine under a load of about 2.5 from
+other work:
+
+| zones | arcs | tested | arcs_s | ratio | label_s | ratio | front | base_arcs_s | speedup |
+| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
+| 0 | 129 309 | 0 | 0.024 | 1.0 | 0.039 | 1.00 | 17-19 corr., 206 693 m | 0.021 | 0.9 |
+| 10 | 129 245 | 88 | 0.091 | 3.8 | 0.040 | 1.03 | 17-19 corr., 206 693 m | 0.113 | 1.2 |
+| 100 | 128 321 | 1 486 | 0.111 | 4.5 | 0.049 | 1.26 | 17-19 corr., 206 693 m | 0.153 | 1.4 |
+| 1 000 | 117 734 | 16 817 | 0.261 | 10.7 | 0.036 | 0.91 | 17-19 corr., 207 744 m | 0.559 | 2.1 |
+| 10 000 | 52 759 | 169 204 | 0.762 | 31.3 | 0.038 | 0.98 | 19-21 corr., 214 291 m | 6.906 | 9.1 |
+
+Label-setting does not slow down: it reads the arcs, and the zones only remove some.
+
     .venv/bin/python benchmarks/zones_speed.py [--zones 0 10 100 1000 10000] [--repeat 3]
         [--area-km 200] [--zone-radius 100 500] [--baseline REV] [--csv FILE]
 """
