@@ -295,3 +295,15 @@ def test_the_heuristics_walk_refuses_a_leg_through_a_zone() -> None:
         False,
         not walk.blocked(rows[0], rows[2]),
     ]
+
+
+@pytest.mark.parametrize("seed", (1, 2))
+def test_heuristic_starts_with_zones(seed: int) -> None:
+    """The exact methods started from the heuristics' paths (MILP incumbents, label-setting
+    bounds) on an instance crowded with zones give label-setting's front from no start."""
+    inst = generate(60, seed=seed, zones=30, zone_radius=(2000.0, 6000.0))
+    plain = solve(inst, "label", start="none")
+    for method, start in product(("milp", "label"), ("astar", "ga")):
+        result = solve(inst, method, start=start)
+        assert result.status is Status.OPTIMAL
+        assert_same_front(result, plain)
