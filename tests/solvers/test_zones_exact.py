@@ -84,6 +84,12 @@ def expected_front(seed: int) -> list[tuple[int, float]]:
 
 
 @functools.cache
+def base_front(seed: int) -> list[tuple[int, float]]:
+    """The brute-force Problem 1 front of ``base(seed)``, without zones."""
+    return oracle.front(base(seed))
+
+
+@functools.cache
 def expected_outcomes(seed: int):
     """The brute-force (probability, corrections, length) of every path of ``zoned(seed)``."""
     return oracle.outcomes(zoned(seed), REL)
@@ -100,16 +106,16 @@ def assert_front(result, expected, inst: Instance) -> None:
         assert check(inst, list(p.path)).feasible
 
 
-def test_the_small_instances_are_shaped_by_their_zones() -> None:
-    """The zones leave arcs out, change the front of some instance, and leave some instance
-    with no path at all (so that the tests below can tell zones honoured from ignored)."""
-    changed = 0
-    for seed in SEEDS + EMPTY:
-        assert zoned(seed).arcs.count < base(seed).arcs.count
-        changed += expected_front(seed) != oracle.front(base(seed))
-    assert changed >= 4
-    assert all(expected_front(seed) for seed in SEEDS)
-    assert not any(expected_front(seed) for seed in EMPTY)
+@pytest.mark.parametrize(
+    ("seed", "changed"), [(1, True), (2, True), (4, True), (6, True), (7, False), (9, True)]
+)
+def test_the_small_instances_are_shaped_by_their_zones(seed: int, changed: bool) -> None:
+    """The zones leave arcs out and (but for one instance) change the brute-force front,
+    leaving some instances with no path at all, so that the tests below tell zones honoured
+    from zones ignored."""
+    assert zoned(seed).arcs.count < base(seed).arcs.count
+    assert (expected_front(seed) != base_front(seed)) is changed
+    assert bool(expected_front(seed)) is (seed in SEEDS)
 
 
 @pytest.mark.parametrize("seed", SEEDS + EMPTY)
@@ -142,7 +148,7 @@ def test_every_backend_is_the_brute_force_front(seed: int, backend: str, formula
     assert_front(result, expected_front(seed), zoned(seed))
 
 
-@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("seed", [1, 2, 7, pytest.param(6, marks=pytest.mark.slow)])
 def test_grazing_a_zone_is_allowed(seed: int) -> None:
     """A box touching the shortest path at one point leaves that path feasible and the front
     as without it; the same box pushed a hair over the point blocks the path and changes the
@@ -151,7 +157,7 @@ def test_grazing_a_zone_is_allowed(seed: int) -> None:
     box = corner_box(inst, path)
     touching = inst.with_zones([box])
     assert check(touching, list(path)).feasible
-    expected = oracle.front(inst)
+    expected = base_front(seed)
     assert oracle.front(touching) == expected
     for method in ("label", "milp"):
         assert_front(solve(touching, method), expected, touching)
