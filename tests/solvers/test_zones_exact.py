@@ -313,3 +313,27 @@ def test_heuristic_starts_with_zones(seed: int) -> None:
         result = solve(inst, method, start=start)
         assert result.status is Status.OPTIMAL
         assert_same_front(result, plain)
+
+
+@pytest.mark.parametrize("formulation", FORMULATIONS)
+def test_an_exported_model_honours_the_zones(tmp_path, formulation: str) -> None:
+    """The MILP written to a file for a zoned instance has a column for no leg that enters a
+    zone, and solved from the file gives label-setting's shortest path, which the checker
+    accepts."""
+    from uavplan.solvers.model_export import export_model
+
+    from milp_checks import X_NAME, path_from_columns, solve_model_file
+
+    inst = zoned(6)
+    path = tmp_path / "m.mps"
+    export_model(inst, path, formulation=formulation)
+    status, objective, values = solve_model_file(path)
+    legs = [X_NAME.match(name) for name in values]
+    pairs = {(int(m.group(1)), int(m.group(2))) for m in legs if m is not None}
+    arcs = inst.arcs
+    assert pairs == set(zip(inst.ids_of(arcs.tails.tolist()), inst.ids_of(arcs.heads.tolist())))
+    assert len(pairs) < base(6).arcs.count
+    shortest = solve(inst, "label", "min-length").front[0]
+    found, left = path_from_columns(values, int(inst.ids[inst.start]))
+    assert status == "Optimal" and left == 0 and same_length(objective, shortest.length)
+    assert check(inst, found).feasible
