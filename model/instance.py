@@ -239,7 +239,11 @@ class Instance:
 
     @classmethod
     def from_frame(
-        cls, frame: pd.DataFrame, params: Parameters | str, name: str = "instance"
+        cls,
+        frame: pd.DataFrame,
+        params: Parameters | str,
+        name: str = "instance",
+        zones: tuple[Zone, ...] | list[Zone] = (),
     ) -> Instance:
         """Build an instance from a :class:`pandas.DataFrame`, one point a row.
 
@@ -259,6 +263,8 @@ class Instance:
             A :class:`Parameters` object or a data set name (``"dataset1"``).
         name
             The instance's name.
+        zones
+            No-fly zones, as for the constructor (none by default).
 
         Returns
         -------
@@ -270,8 +276,8 @@ class Instance:
         TypeError
             If ``frame`` is not a DataFrame.
         InstanceError
-            For a missing, repeated or unknown column, a bad cell, unknown parameters or a
-            bad name.
+            For a missing, repeated or unknown column, a bad cell, unknown parameters, a
+            bad name or a bad zone (field ``zones``, naming the zone).
 
         Examples
         --------
@@ -288,8 +294,15 @@ class Instance:
         uavplan.model.instance_error.InstanceError: frame: row 1: field 'x': not a number: 'far'
         """
         from .frame_format import parse_frame
+        from .instance_error import InstanceError
 
-        return parse_frame(frame, params, name)
+        instance = parse_frame(frame, params, name)
+        if not zones:
+            return instance
+        try:
+            return instance.with_zones(zones)
+        except ValueError as exc:
+            raise InstanceError("frame", str(exc), field="zones") from None
 
     def to_frame(self) -> pd.DataFrame:
         """The points as a :class:`pandas.DataFrame`, the inverse of :meth:`from_frame`.
@@ -299,8 +312,9 @@ class Instance:
         pandas.DataFrame
             Columns ``id`` (int64), ``x``, ``y``, ``z`` (float64, m), ``kind`` (the labels
             ``start``, ``end``, ``vertical``, ``horizontal``) and ``unreliable`` (bool), one
-            point a row in the instance's order. The parameters and the name are not in it:
-            ``Instance.from_frame(inst.to_frame(), inst.params, inst.name) == inst``.
+            point a row in the instance's order. The parameters, the name and the zones are
+            not in it: ``Instance.from_frame(inst.to_frame(), inst.params, inst.name,
+            inst.zones) == inst``.
 
         Examples
         --------
