@@ -36,7 +36,11 @@ Problem 2
     The turning limit is the model's: in the paper's model a leg whose radius
     :math:`r_j = (\eta_j/2)\cos\varphi_j` is below R is not generated (the sparse expansion
     skips it); in the geometric model every turn can be flown and costs its arc. The basic A*
-    flies its legs the same way and checks on arrival.
+    flies its legs the same way and checks on arrival. A leg whose flight enters a no-fly zone
+    is not generated (:meth:`~.walk.ErrorWalk.fly`, the checker's test); the basic A* draws its
+    legs from the arcs of Problem 2's relaxation
+    (:func:`~uavplan.solvers.turning_zones.relaxation_of`), which under the geometric model
+    keep the chords through zones, since a turning flight may pass around one.
 
 Basic A* ("before improvement")
     :math:`f = g + h` with g the flown length and h the straight distance to B. Every
@@ -59,6 +63,7 @@ import numpy as np
 
 from ..model import Instance, Turning
 from ..solvers.options import ASTAR_WEIGHTS
+from ..solvers.turning_zones import relaxation_of
 from .result import HeuristicResult
 from .walk import ErrorWalk, Heading
 
@@ -124,7 +129,10 @@ class _Search:
         self.weights, self.turning = weights, turning
         self.method = "astar" if improved else "astar-basic"
         self.walk = ErrorWalk(instance, turning)
-        self.arcs, self.coords = instance.arcs, instance.coords
+        # Under turning a chord through a zone may be flown around it: the basic A* takes the
+        # arcs of Problem 2's relaxation, and the walk tests each flown leg.
+        legs = instance if turning is None else relaxation_of(instance, turning)
+        self.arcs, self.coords = legs.arcs, instance.coords
         self.start, self.end = instance.start, instance.end
         self.to_end: list[float] = np.linalg.norm(
             self.coords - self.coords[self.end], axis=1

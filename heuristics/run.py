@@ -9,6 +9,7 @@ from ..model import Instance, Turning, reachability_issue
 from ..solvers.registry import METHODS, options_of
 from ..solvers.result import Result
 from ..solvers.task import Task
+from ..solvers.turning_zones import relaxation_of
 from .astar import WEIGHT_ROWS, astar
 from .ga import GENERATIONS, POPULATION, PREFERENCE, Generation, genetic_algorithm
 from .result import HeuristicResult
@@ -56,7 +57,7 @@ def run_heuristic(
     if method not in HEURISTICS:
         raise ValueError(f"unknown heuristic {method!r} (expected one of {', '.join(HEURISTICS)})")
     began = time.perf_counter()
-    issue = reachability_issue(instance)
+    issue = reachability_issue(instance if turning is None else relaxation_of(instance, turning))
     if issue is not None:
         took = time.perf_counter() - began
         return HeuristicResult(

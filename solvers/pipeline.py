@@ -6,7 +6,11 @@
    option that does not apply, or a value out of range, is an
    :class:`~uavplan.model.option_error.OptionError` (a ``ValueError``) naming it;
 2. an instance whose leg-length limits cut A from B is answered ``infeasible`` at once, with
-   the reason (:func:`~uavplan.model.arcs.reachability_issue`), by every method alike;
+   the reason (:func:`~uavplan.model.arcs.reachability_issue`), by every method alike; in
+   Problem 2 the legs are those of its relaxation
+   (:func:`~uavplan.solvers.turning_zones.relaxation_of`), so that a chord through a no-fly
+   zone, which a turning flight may curve around, cuts nothing unless it enters the zone's
+   core, which every flight of it enters;
 3. given ``incumbents`` must name existing points and pass the checker (else an
    ``incumbents`` :class:`~uavplan.model.option_error.OptionError`: bad input, not a bug); a
    ``start`` of ``astar`` or ``ga`` runs that heuristic for incumbents
@@ -37,6 +41,7 @@ from .registry import CERTIFY, find
 from .result import Result
 from .status import Status
 from .task import Task, make_task
+from .turning_zones import relaxation_of
 
 
 def solve(
@@ -138,13 +143,20 @@ def run(instance: Instance, job: Task) -> Result:
     """Run a validated task (steps 2 to 4 of the module docstring)."""
     began = time.perf_counter()
     given_incumbents(instance, job)
-    issue = reachability_issue(instance)
+    issue = reachability_issue(legs_of(instance, job))
     if issue is not None:
         return unreachable(instance, job, issue, time.perf_counter() - began)
     job = heuristic_start(instance, job)
     if job.method == CERTIFY:
         return certify(instance, job, run_method)
     return run_method(instance, job)
+
+
+def legs_of(instance: Instance, job: Task) -> Instance:
+    """The instance whose candidate arcs are the legs ``job``'s problem may fly: Problem 2's
+    relaxation, ``instance`` itself otherwise."""
+    turning = job.turning_for(instance)
+    return instance if turning is None else relaxation_of(instance, turning)
 
 
 def run_method(instance: Instance, job: Task) -> Result:

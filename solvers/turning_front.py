@@ -8,6 +8,11 @@ Problem 1 optimum :math:`L_1^*(k)` (:class:`Relaxation`) bounds the flown optimu
 k corrections. Each returns a :class:`TurningFront`; :func:`turning_result` passes its paths
 through the Problem 2 checker and reads the objective off it.
 
+With no-fly zones the relaxation is Problem 1 on
+:func:`~uavplan.solvers.turning_zones.relaxation_of` (under the geometric model the zones'
+cores, which every flight of a chord through them enters, in place of the zones), and both
+routes reject each flown leg that enters a zone, as the checker does.
+
 Each front point reports the flown length and path, the Problem 1 optimum at its budget as
 ``lower_bound``, and the number of sequences examined; a point found before a limit stopped the
 enumeration has status ``feasible``, with the Problem 1 optimum as its bound (and so its gap).
@@ -27,6 +32,7 @@ from .objectives import choose
 from .result import FrontPoint, Result
 from .status import Status, Stop, point_status, solve_status
 from .task import Task
+from .turning_zones import relaxation_of
 
 
 @dataclass
@@ -50,6 +56,7 @@ class TurningStats:
     budget_suffixes: int = 0
     budget_seconds: float = 0.0
     cuts: int = 0
+    zone_blocked: int = 0
 
     def sequences_upto(self, k: int) -> int:
         """Complete sequences with at most ``k`` corrections evaluated under turning."""
@@ -153,7 +160,7 @@ def turning_result(
         reason = _infeasible(raw)
     return Result(
         instance.name, task.method, task.objective, points, status, time.perf_counter() - began,
-        reason=reason, stats=_stats(instance, raw), problem=2, turning=turning,
+        reason=reason, stats=_stats(instance, turning, raw), problem=2, turning=turning,
     )  # fmt: skip
 
 
@@ -182,9 +189,9 @@ def _infeasible(raw: TurningFront) -> str:
     )
 
 
-def _stats(instance: Instance, raw: TurningFront) -> dict[str, Any]:
+def _stats(instance: Instance, turning: Turning, raw: TurningFront) -> dict[str, Any]:
     out = asdict(raw.stats)
     out["relaxation_front"] = [list(p) for p in raw.relaxation]
     out["sequences_examined"] = int(sum(raw.stats.sequences))
-    out["candidate_arcs"] = instance.arcs.count
+    out["candidate_arcs"] = relaxation_of(instance, turning).arcs.count
     return out

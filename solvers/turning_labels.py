@@ -72,6 +72,21 @@ Upper bounds
     :data:`BEAM_WIDTH` labels per layer, fewest corrections still needed first, then least
     :math:`L + \ell(m)`; and the caller's paths. They only feed :math:`U`.
 
+No-fly zones
+    The relaxation is Problem 1 on :func:`~uavplan.solvers.turning_zones.relaxation_of`:
+    under the geometric model the points with only the zones' cores for zones, whose
+    candidate arcs keep the legs with chords through a zone (a flown leg may curve around
+    such a zone) and leave out only those that every flight enters, under the paper's model
+    the instance itself. Every bound above (:math:`\ell`, c, G, C,
+    :math:`G_c`, :math:`L_1^*`) is computed there, so each stays a bound: a path that flies
+    clear of the zones is a sequence of that relaxation, no shorter flown than its chords,
+    whose prefixes and completions are the relaxation's too, and the proof above goes through
+    word for word. The enumeration goes over the relaxation's arcs and drops every leg whose
+    flight enters a zone (:class:`~uavplan.solvers.turning_zones.FlownZones`, the checker's
+    decision), which removes exactly the sequences that are not feasible under turning. The
+    upper bounds also fly the Problem 1 fronts with the zones (:func:`_around_zones`), whose
+    chords keep clear of them.
+
 Limits
     With ``time_limit`` or ``max_labels`` reached the front holds the best paths known, each
     with status ``feasible`` and the Problem 1 optimum at its budget as its proved bound.
@@ -105,6 +120,7 @@ from .turning_front import (
     turning_result,
 )
 from .turning_layers import Enumeration, Flight, Limits
+from .turning_zones import relaxation_of
 
 BEAM_WIDTH = 64
 """Labels kept per layer by the upper-bound beam search."""
@@ -173,7 +189,8 @@ def turning_front(
     began = time.perf_counter()
     deadline = began + (math.inf if time_limit is None else time_limit)
     stats = TurningStats()
-    relaxation = label_front(instance, max_corrections=max_corrections, time_limit=time_limit)
+    relax_instance = relaxation_of(instance, turning)
+    relaxation = label_front(relax_instance, max_corrections=max_corrections, time_limit=time_limit)
     stats.relaxation_seconds = time.perf_counter() - began
     relax = [(k, length) for k, length, _ in relaxation.points]
     if not relaxation.complete:
@@ -187,7 +204,9 @@ def turning_front(
     known = _seed(instance, turning, flight, upper_bounds, relaxation.points)
     if margins:
         t0 = time.perf_counter()
-        _margin_paths(instance, flight, known, margins, relaxation.points)
+        _margin_paths(relax_instance, flight, known, margins, relaxation.points)
+        if relax_instance is not instance:
+            _around_zones(instance, flight, known, margins, max_corrections)
         stats.margin_seconds = time.perf_counter() - t0
     if beam_width is not None:
         t0 = time.perf_counter()
@@ -197,9 +216,9 @@ def turning_front(
     stats.upper_bound_paths = len(known.points)
     if cost_to_go:
         if budgets:
-            _budget_cost_to_go(instance, flight, known, relaxed.fewest, stats)
+            _budget_cost_to_go(relax_instance, flight, known, relaxed.fewest, stats)
         if flight.cost_to_go is None:
-            _cost_to_go(instance, flight, float(known(relaxed.fewest)), stats)
+            _cost_to_go(relax_instance, flight, float(known(relaxed.fewest)), stats)
     t0 = time.perf_counter()
     run = Enumeration(
         flight, known, relaxed, Limits(max_corrections, None, deadline, max_labels), stats
@@ -279,6 +298,31 @@ def _margin_paths(
             continue
         front = label_front(instance.with_params(tight), max_corrections=max(unflown))
         for _, _, rows in front.points:
+            ok, length = flight.rows(rows)
+            if ok:
+                known.add(len(rows) - 2, length, rows)
+
+
+def _around_zones(
+    instance: Instance,
+    flight: Flight,
+    known: KnownPaths,
+    margins: Sequence[float],
+    max_corrections: int | None,
+) -> None:
+    """Fly, as upper bounds, the Problem 1 front *with* the zones (chords clear of them),
+    and its fronts with every limit lowered by each margin: the relaxation's paths may cross
+    a zone, these keep their chords out of every one, so their flown legs seldom enter."""
+    for margin in (0.0, *margins):
+        p = instance.params
+        tight = replace(
+            p, alpha1=p.alpha1 - margin, alpha2=p.alpha2 - margin, beta1=p.beta1 - margin,
+            beta2=p.beta2 - margin, theta=p.theta - margin,
+        )  # fmt: skip
+        if min(tight.alpha1, tight.alpha2, tight.beta1, tight.beta2, tight.theta) <= 0:
+            continue
+        around = instance if margin == 0.0 else instance.with_params(tight)
+        for _, _, rows in label_front(around, max_corrections=max_corrections).points:
             ok, length = flight.rows(rows)
             if ok:
                 known.add(len(rows) - 2, length, rows)

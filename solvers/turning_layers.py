@@ -7,6 +7,12 @@ once, each leg flown on arrays by :mod:`uavplan.model.turning_flight` (the check
 bit for bit) and each arrival decided by the error rule. :class:`Enumeration` applies the
 cheap chord bound before a leg is flown and the sharper cost-to-go bound after; the bounds and
 why they are exact are in :mod:`uavplan.solvers.turning_labels`.
+
+The arcs are those of the relaxation (:func:`~uavplan.solvers.turning_zones.relaxation_of`):
+with no-fly zones under the geometric model they include the arcs whose chords enter a zone,
+and every leg that survives the bounds, into a correction point or into B, is then kept only
+if what is flown enters no zone (:class:`~uavplan.solvers.turning_zones.FlownZones`, the
+checker's test). Without zones nothing of this runs.
 """
 
 from __future__ import annotations
@@ -27,17 +33,22 @@ from .label_layers import CHUNK_ARCS
 from .status import Stop
 from .tolerance import BOUND_TOL
 from .turning_front import Relaxation, TurningStats
+from .turning_zones import relaxation_of, zone_test
 
 ToGo = Callable[[np.ndarray, np.ndarray], np.ndarray]
 """A cost to go: its value at each (point, residual) pair."""
 
 
 class Flight:
-    """What the layers need: limits per point, bounds, and the turning model on arrays."""
+    """What the layers need: limits per point, bounds, the arcs of the relaxation, the zone
+    test of the legs flown over them (``None``: none can enter a zone), and the turning model
+    on arrays."""
 
     def __init__(self, instance: Instance, turning: Turning) -> None:
-        arcs, n = instance.arcs, instance.n
+        arcs, n = relaxation_of(instance, turning).arcs, instance.n
         self.instance, self.turning, self.rule = instance, turning, instance.rule
+        self.arcs = arcs
+        self.zones = zone_test(instance, turning, arcs)
         self.vlim, self.hlim = self.rule.v_limit, self.rule.h_limit
         self.needed = np.asarray(arcs.corrections_to_end)
         self.lb = np.asarray(arcs.distance_to_end)
@@ -48,7 +59,10 @@ class Flight:
         self.corrections_to_go: ToGo | None = None
         self.budget_to_go: BudgetCostToGo | None = None
         self.has_end = np.zeros(n, dtype=bool)
-        self.has_end[arcs.tails[arcs.heads == instance.end]] = True
+        into_end = np.flatnonzero(arcs.heads == instance.end)
+        self.has_end[arcs.tails[into_end]] = True
+        self.end_arc = np.full(n, -1, dtype=np.int64)
+        self.end_arc[arcs.tails[into_end]] = into_end
         self.start_heading = np.zeros(3) if turning.heading is None else np.array(turning.heading)
 
     def legs(
@@ -66,10 +80,12 @@ class Flight:
         A fast test for seeding upper bounds; every path reported still goes through the
         checker.
         """
-        rule = self.rule
+        rule, zones = self.rule, self.zones
         heading = self.start_heading[None, :]
         v = h = total = 0.0
         for a, b in zip(rows, rows[1:]):
+            if zones is not None and zones.leg_blocked(a, heading[0], b):
+                return False, math.inf
             d, heading, flyable = self.legs(np.array([a]), heading, np.array([b]))
             if not flyable[0]:
                 return False, math.inf
@@ -170,6 +186,8 @@ class Enumeration:
         )
         v, h = rule.grow(layer.v[to_end], d), rule.grow(layer.h[to_end], d)
         ok = flyable & rule.at_end(v, h)
+        if flight.zones is not None and ok.any():
+            ok = self.clear(ok, flight.end_arc[layer.node[to_end]], to_end, d, end)
         if ok.any():
             arrive = layer.L[to_end] + d
             i = int(np.flatnonzero(ok)[np.argmin(arrive[ok])])
@@ -178,9 +196,26 @@ class Enumeration:
                 self.arrivals.append((k, float(arrive[i]), rows))
                 self.known.add(k, float(arrive[i]), rows)
 
+    def clear(
+        self, keep: np.ndarray, arc: np.ndarray, src: np.ndarray, d: np.ndarray, head: object
+    ) -> np.ndarray:
+        """``keep`` less the legs over ``arc`` from labels ``src`` (flown ``d``) to ``head``
+        that enter a zone."""
+        zones, layer = self.flight.zones, self.layer
+        assert zones is not None
+        sel = np.flatnonzero(keep)
+        heads = np.broadcast_to(np.asarray(head), src.shape)
+        hit = zones.blocked(
+            arc[sel], layer.node[src[sel]], layer.heading[src[sel]], heads[sel], d[sel]
+        )
+        out = keep.copy()
+        out[sel[hit]] = False
+        self.stats.zone_blocked += int(np.count_nonzero(hit))
+        return out
+
     def next_layer(self, k: int) -> bool:
         """Make layer ``k + 1``; return False if the deadline passed."""
-        arcs, layer = self.flight.instance.arcs, self.layer
+        arcs, layer = self.flight.arcs, self.layer
         total = np.cumsum(arcs.indptr[layer.node + 1] - arcs.indptr[layer.node])
         cuts = np.searchsorted(total, np.arange(CHUNK_ARCS, int(total[-1]), CHUNK_ARCS)) + 1
         bounds = np.unique(np.concatenate([[0], cuts, [layer.node.size]]))
@@ -200,13 +235,16 @@ class Enumeration:
             )
         return True
 
-    def screen(self, a: int, b: int, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def screen(
+        self, a: int, b: int, k: int
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]:
         """The cheap tests on the arcs of labels ``a .. b - 1``, before any leg is flown: into
         a correction point, not yet visited, within the chord bound. Returns the surviving
-        ``(label, head, q)`` with ``q`` the fewest corrections of a completion."""
+        ``(label, head, q, arc)`` with ``q`` the fewest corrections of a completion and ``arc``
+        the arcs (only for the zone test: ``None`` without one)."""
         flight, layer, stats = self.flight, self.layer, self.stats
         instance, cap = flight.instance, self.limits.max_corrections
-        arcs = instance.arcs
+        arcs = flight.arcs
         node = layer.node[a:b]
         cnt = arcs.indptr[node + 1] - arcs.indptr[node]
         src = np.repeat(np.arange(a, b), cnt)
@@ -223,13 +261,14 @@ class Enumeration:
         stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(keep))
         keep &= ~(layer.path[src] == head[:, None]).any(axis=1)
         idx = np.flatnonzero(keep)
-        return src[idx], head[idx], q[idx]
+        return src[idx], head[idx], q[idx], None if flight.zones is None else arc[idx]
 
     def fly(
-        self, src: np.ndarray, head: np.ndarray, q: np.ndarray, k: int
+        self, src: np.ndarray, head: np.ndarray, q: np.ndarray, arc: np.ndarray | None, k: int
     ) -> tuple[np.ndarray, ...]:
         """Fly the screened legs; return the kept ``(label, head, L, v, h, heading)``, errors
-        after the corrections."""
+        after the corrections. A leg that enters a zone is dropped last, after every bound,
+        where the fewest legs are left to test."""
         flight, layer, rule, stats = self.flight, self.layer, self.flight.rule, self.stats
         d, heading, flyable = flight.legs(layer.node[src], layer.heading[src], head)
         L = layer.L[src] + d
@@ -243,6 +282,8 @@ class Enumeration:
             bound[bound] = self.budgets(head[bound], residual[bound], L[bound], ahead[bound], k)
         stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(bound))
         stats.limit_pruned += int(ok.size - np.count_nonzero(ok))
+        if arc is not None and bound.any():
+            bound = self.clear(bound, arc, src, d, head)
         idx = np.flatnonzero(bound)
         src, head, L, v, h, heading = src[idx], head[idx], L[idx], v[idx], h[idx], heading[idx]
         v, h = rule.correct(head, v, h)

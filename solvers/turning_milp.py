@@ -35,6 +35,16 @@ Driver
     step 2 and tightened by it in step 3, so ties within it count as equal, as in the label
     route.
 
+No-fly zones
+    The MILP is that of Problem 1 on the relaxation of
+    :func:`~uavplan.solvers.turning_zones.relaxation_of` (under the geometric model the points
+    with the zones' cores for zones: a sequence that flies clear of the zones may have chords
+    through them, never through a core), so every sequence that flies is still one of its
+    solutions, no longer flown than in
+    the MILP, and the argument above holds as it is. Each solution is flown by the checker on
+    the instance with its zones, which rejects a flown leg that enters one; the sequence is
+    examined and cut like any other that does not fly.
+
 Cost
     One MILP solve per sequence examined, plus one proving solve per budget. The band between
     the Problem 1 and Problem 2 optima is narrow in the geometric model (tens of metres on
@@ -72,6 +82,7 @@ from .turning_front import (
     no_straight_path,
     turning_result,
 )
+from .turning_zones import relaxation_of
 
 MAX_SEQUENCES = 2000
 """Default cap on the sequences (MILP solutions) the enumeration examines."""
@@ -91,14 +102,15 @@ class _Enumeration:
         say: Callable[[str], None],
     ) -> None:
         self.instance, self.turning, self.deadline = instance, turning, deadline
+        self.relaxed = relaxed = relaxation_of(instance, turning)
         self.max_sequences, self.say = max_sequences, say
-        self.data = build_milp(instance, formulation)
-        self.backend = make_backend(backend, instance, self.data)
+        self.data = build_milp(relaxed, formulation)
+        self.backend = make_backend(backend, relaxed, self.data)
         if not self.backend.takes_no_good:
             raise OptionError(
                 "backend", f"{backend} cannot add no-good rows, which this enumerates with"
             )
-        self.bounds = self.data.arc_bounds(instance)
+        self.bounds = self.data.arc_bounds(relaxed)
         self.known = KnownPaths()
         self.cuts = 0
         self.examined: list[int] = []  # corrections of every sequence examined
@@ -108,27 +120,29 @@ class _Enumeration:
     def examine(self, rows: list[int], source: str) -> CheckReport | None:
         """Fly ``rows`` under turning with the checker, keep it if feasible, and cut it.
 
-        A MILP solution the checker rejects even in Problem 1 lies within the model's margin
-        of a limit (:mod:`uavplan.solvers.milp_run`): it is cut off and not counted as a
-        sequence (``None``); any other rejection is a bug.
+        A MILP solution the checker rejects even in Problem 1 of the relaxation lies within
+        the model's margin of a limit (:mod:`uavplan.solvers.milp_run`): it is cut off and not
+        counted as a sequence (``None``); any other rejection is a bug. Under turning the
+        checker also decides whether a flown leg enters a zone.
         """
-        ids = self.instance.ids_of(rows)
-        straight = check(self.instance, ids)
+        relaxed = self.relaxed
+        ids = relaxed.ids_of(rows)
+        straight = check(relaxed, ids)
         if not straight.feasible:
-            margin = 2.0 * self.instance.rule.milp_margin
-            if source != "the MILP" or not within_margin(self.instance, rows, margin):
+            margin = 2.0 * relaxed.rule.milp_margin
+            if source != "the MILP" or not within_margin(relaxed, rows, margin):
                 raise CheckerRejected(
                     f"{source} returned path {ids}, infeasible even in Problem 1: "
                     f"{straight.first_violation}"
                 )
-            self.backend.add_no_good(self.data.arc_columns(self.instance, rows))
+            self.backend.add_no_good(self.data.arc_columns(relaxed, rows))
             self.cuts += 1
             return None
         report = check(self.instance, ids, problem=2, turning=self.turning)
         self.examined.append(report.corrections)
         if report.feasible:
             self.known.add(report.corrections, report.length, rows)
-        self.backend.add_no_good(self.data.arc_columns(self.instance, rows))
+        self.backend.add_no_good(self.data.arc_columns(relaxed, rows))
         return report
 
     def run(self, cap: float, limit: Callable[[], float]) -> tuple[Stop, str | None]:
@@ -157,7 +171,7 @@ class _Enumeration:
                 return Stop.COMPLETE, None
             if s.x is None:
                 return Stop.TIME_LIMIT, "time limit reached"
-            self.examine(self.data.path_rows(s.x, self.instance.start), "the MILP")
+            self.examine(self.data.path_rows(s.x, self.relaxed.start), "the MILP")
 
 
 def milp_turning_front(
@@ -196,7 +210,11 @@ def milp_turning_front(
     say = progress or (lambda _msg: None)
     stats = TurningStats()
     relax_result = milp_front(
-        instance, "pareto", backend=backend, formulation=formulation, time_limit=time_limit
+        relaxation_of(instance, turning),
+        "pareto",
+        backend=backend,
+        formulation=formulation,
+        time_limit=time_limit,
     )
     stats.relaxation_seconds = time.perf_counter() - began
     relax = [
