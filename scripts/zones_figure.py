@@ -4,7 +4,7 @@ the new fronts' paths, in 3-D and from above.
     .venv/bin/python scripts/zones_figure.py [--out docs/figures]
 
 The zones are notebook 7's: a sphere of radius 1.5 km at the middle of the 8-correction path's
-leg 540 -> 250, a column of radius 800 m at the middle of the 9-correction path's leg
+leg 540 -> 250, a column of radius 1.2 km at the middle of the 9-correction path's leg
 369 -> 214 and a 2 x 3 x 2 km box at the middle of the 8-correction path's leg 340 -> 277.
 The new front is certified (label-setting and the MILP agree) before it is drawn.
 """
@@ -34,7 +34,7 @@ def notebook_zones(inst: uavplan.Instance, front: list[uavplan.FrontPoint]) -> l
     half = np.array([1000.0, 1500.0, 1000.0])
     return [
         uavplan.Sphere(*s, radius=1500.0, name="sphere"),
-        uavplan.Cylinder(c[0], c[1], radius=800.0, name="column"),
+        uavplan.Cylinder(c[0], c[1], radius=1200.0, name="column"),
         uavplan.Box(*(b - half), *(b + half), name="box"),
     ]
 
