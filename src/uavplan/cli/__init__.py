@@ -1,5 +1,5 @@
 """The ``uavplan`` command line: solve, compare, check, convert, generate, export-model, bench,
-verify, report.
+library, verify, report.
 
 ``--problem 2`` (solve, compare, check) flies every leg under a turning radius: ``--radius``,
 ``--heading-at-a`` and ``--turn-model`` say how (see :mod:`uavplan.model.turning`).
@@ -29,6 +29,7 @@ from . import (
     convert_command,
     export_command,
     generate_command,
+    library_command,
     report_command,
     solve_command,
     verify_command,
@@ -54,6 +55,7 @@ COMMANDS = {
     "generate": generate_command.run,
     "export-model": export_command.run,
     "bench": bench_command.run,
+    "library": library_command.run,
     "verify": verify_command.run,
     "report": report_command.run,
 }

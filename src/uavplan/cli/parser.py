@@ -400,6 +400,55 @@ def _add_bench(sub: argparse._SubParsersAction) -> None:
     b.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
+def _add_library(sub: argparse._SubParsersAction) -> None:
+    lib = sub.add_parser(
+        "library",
+        help="the benchmark library: instances with certified fronts, and heuristic scores",
+        description="Generated instances whose Problem 1, 2 and 3 fronts are certified and "
+        "stored (docs/library.md): list them, write one, or score methods against the stored "
+        "fronts.",
+    )
+    cmds = lib.add_subparsers(dest="library_command", required=True, parser_class=Parser)
+    ls = cmds.add_parser("list", help="the instances, their stored fronts and provers")
+    ls.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    ls.add_argument("--quiet", action="store_true", help="accepted, as by every command")
+    get = cmds.add_parser("get", help="write a library instance in the own CSV format")
+    get.add_argument("name", help="a library name (uavplan library list)")
+    get.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN)
+    get.add_argument("--quiet", action="store_true", help=WRITTEN_QUIET)
+    sc = cmds.add_parser(
+        "score",
+        help="gaps of the heuristics and of run files to the stored certified fronts",
+        description="Run the heuristics on library instances, read the paths of other "
+        "methods from run files (JSON, docs/library.md), check every path and measure its gap "
+        "to the stored certified front. Exit 0, or 1 when a run file holds a path the checker "
+        "rejects (the table is written all the same).",
+    )
+    sc.add_argument(
+        "--methods",
+        nargs="*",
+        choices=[m.name for m in registry.METHODS if m.problem == 1 and not m.exact],
+        metavar="METHOD",
+        help="heuristics to run: ga, ga-traditional, astar, astar-basic (default: all four; "
+        "none with --methods alone)",
+    )
+    sc.add_argument("--instances", nargs="+", metavar="NAME", help="(default: all)")
+    sc.add_argument(
+        "--runs", nargs="+", metavar="PATH", help="run files, or folders of *.json run files"
+    )
+    sc.add_argument(
+        "--problem", type=int, choices=(1, 2), default=1, help="of the heuristics (default: 1)"
+    )
+    sc.add_argument(
+        "--seeds", type=int, default=3, metavar="N", help="GA seeds 0..N-1 (default: 3)"
+    )
+    sc.add_argument("--generations", type=int, metavar="N", help=f"(default: {GA_GENERATIONS})")
+    sc.add_argument("--population", type=int, metavar="N", help=f"(default: {GA_POPULATION})")
+    sc.add_argument("-o", "--output", metavar="FILE.csv", help="also write one row per path")
+    sc.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    sc.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+
+
 def _add_verify(sub: argparse._SubParsersAction) -> None:
     v = sub.add_parser(
         "verify",
@@ -455,7 +504,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_debug(parser)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     for add in (
-        _add_solve, _add_compare, _add_check, _add_files, _add_bench, _add_verify, _add_report
+        _add_solve, _add_compare, _add_check, _add_files, _add_bench, _add_library, _add_verify,
+        _add_report,
     ):  # fmt: skip
         add(sub)
     for command in sub.choices.values():
