@@ -15,13 +15,18 @@ A grid is a TOML file::
     seeds = [1, 2, 3]               # one generated instance per seed; params = "dataset2"
                                     # or params = { delta = 0.002 } (over data set 1's)
 
+    [[instances]]
+    library = "all"                 # every library instance (or one name): gaps against
+                                    # the stored certified fronts (uavplan.library)
+
 Every key and the values it takes (:mod:`uavplan.campaign_grid` declares them once):
 
 - ``methods`` (required): a non-empty list of distinct Problem 1 methods (:data:`METHODS`);
 - ``objective``: one of :data:`OBJECTIVES`; ``time_limit``: a positive number of seconds;
 - ``seeds``: a non-empty list of distinct non-negative integers;
 - ``[[instances]]`` (required, one or more), each with exactly one of ``name`` (a bundled name
-  or an instance file) and ``generate``, a table of ``area_km`` (a positive number of km, or
+  or an instance file), ``library`` (a name of the benchmark library, :mod:`uavplan.library`,
+  or ``"all"`` for every one) and ``generate``, a table of ``area_km`` (a positive number of km, or
   two of them ``[x, y]``), ``density`` (a number >= 0 per km²), ``vertical_share`` and
   ``unreliable_share`` (numbers in [0, 1]), ``params`` (a parameter set's name, or a table of
   :class:`~uavplan.model.Parameters` values over data set 1's) and ``name``; a ``generate``
@@ -36,7 +41,8 @@ status ``infeasible``.
 Each run is one (instance, method, seed). Exact methods are deterministic, so they run once per
 instance with an empty seed, and so do the A* heuristics; the GAs run once per seed. Every run
 also gets the exact front by label-setting (not timed with the run) so that each point's gap to
-the exact front is in the table.
+the exact front is in the table; a library instance's gaps are measured against its stored
+certified front instead, and nothing is solved for them.
 
 The table has one row per front point of a run (one row with empty point columns when the run
 found none): ``instance, points, method, seed, objective, status, point, corrections, length,
@@ -106,19 +112,37 @@ def _solve(run: Run, instance: Instance) -> Result:
     )
 
 
+def _instance(run: Run) -> Instance:
+    if run.library is not None:
+        from .library import load as load_library
+
+        return load_library(run.library)
+    return load(run.source) if run.source is not None else generate(**dict(run.generate or ()))
+
+
+def _exact_front(run: Run, instance: Instance, result: Result) -> list[tuple[int, float]]:
+    """The exact front the gaps are measured against: a library instance's stored one, the
+    run's own if it is label-setting's complete front, else label-setting's."""
+    if run.library is not None:
+        from .library import front as stored_front
+
+        return [(p.corrections, p.length) for p in stored_front(run.library, 1).points]
+    complete = (
+        run.method == "label" and run.objective == "pareto" and result.status.value == "optimal"
+    )
+    exact = result if complete else solve(instance, "label", "pareto")
+    return [(p.corrections, p.length) for p in exact.front]
+
+
 def run_one(run: Run) -> list[dict[str, Any]]:
     """Run one grid cell and return its table rows (runs in a worker process)."""
-    instance = load(run.source) if run.source is not None else generate(**dict(run.generate or ()))
+    instance = _instance(run)
     began = time.perf_counter()
     # An exception (a checker rejection among them) is a bug: it ends the campaign, whose table
     # keeps every run finished before it.
     result = _solve(run, instance)
     runtime = time.perf_counter() - began
-    complete = (
-        run.method == "label" and run.objective == "pareto" and result.status.value == "optimal"
-    )
-    exact = result if complete else solve(instance, "label", "pareto")
-    front = [(p.corrections, p.length) for p in exact.front]
+    front = _exact_front(run, instance, result)
     reason = result.reason or ""
     if not result.front:
         return [_row(run, instance, result.status.value, None, math.nan, runtime, reason)]

@@ -149,9 +149,11 @@ REQUIRED = {"methods": "a non-empty list of method names", "instances": "[[insta
 INSTANCE_KEYS: dict[str, Check] = {
     "name": _name("a bundled name or an instance file"),
     "generate": _expect("a table of generate() keywords", lambda v: isinstance(v, dict)),
+    "library": _name('a library name or "all"'),
     "seeds": SEEDS,
 }
-"""The keys of one ``[[instances]]`` entry: exactly one of ``name`` and ``generate``;
+"""The keys of one ``[[instances]]`` entry: exactly one of ``name``, ``generate`` and
+``library`` (a name of :func:`uavplan.library.names`, or ``"all"`` for every one of them);
 ``seeds`` (default ``[0]``) only with ``generate``."""
 
 GENERATE_KEYS: dict[str, Check] = {
@@ -183,6 +185,9 @@ class Run:
     seed: int | None
     objective: str
     time_limit: float | None
+    library: str | None = None
+    """A library instance's name: it is drawn by the library, and its gaps are measured
+    against the library's stored front (nothing is solved to measure them)."""
 
     @property
     def key(self) -> tuple[str, str, str]:
@@ -233,13 +238,13 @@ def read_grid(path: str | os.PathLike[str]) -> list[Run]:
         for i, entry in enumerate(grid["instances"], start=1)
         for one in _entry(reader, entry, f"instances[{i}]")
     ]
-    names = [name for name, _, _ in instances]
+    names = [name for name, _, _, _ in instances]
     if len(set(names)) != len(names):
         dup = next(n for n in names if names.count(n) > 1)
         raise reader.bad("instances", f"instance {shown(dup)} appears twice")
     return [
-        Run(name, src, gen, method, run_seed, objective, limit)
-        for name, src, gen in instances
+        Run(name, src, gen, method, run_seed, objective, limit, lib)
+        for name, src, gen, lib in instances
         for method in methods
         for run_seed in (list(seeds) if randomised(method) else [None])
     ]
@@ -254,15 +259,19 @@ def _toml(path: Path) -> dict[str, Any]:
         raise GridError(f"{path}: not valid TOML ({exc})") from None
 
 
-def _entry(
-    reader: _Reader, entry: Any, where: str
-) -> list[tuple[str, str | None, tuple[tuple[str, Any], ...] | None]]:
-    """The instances of one ``[[instances]]`` entry: ``(name, file, generate keywords)``."""
+Entry = tuple[str, str | None, tuple[tuple[str, Any], ...] | None, str | None]
+"""One instance of an entry: its name, file, generate keywords and library name."""
+
+
+def _entry(reader: _Reader, entry: Any, where: str) -> list[Entry]:
+    """The instances of one ``[[instances]]`` entry (:data:`Entry`)."""
     if not isinstance(entry, dict):
         raise reader.bad(where, f"expected a table, got {shown(entry)}")
     reader.check(entry, INSTANCE_KEYS, where)
-    if ("name" in entry) == ("generate" in entry):
-        raise reader.bad(where, "give exactly one of 'name' and 'generate'")
+    if sum(key in entry for key in ("name", "generate", "library")) != 1:
+        raise reader.bad(where, "give exactly one of 'name', 'generate' and 'library'")
+    if "library" in entry:
+        return _library(reader, entry, where)
     if "name" in entry:
         if "seeds" in entry:
             raise reader.bad(
@@ -275,7 +284,7 @@ def _entry(
             inst = load(source)
         except (InstanceError, ValueError) as exc:  # the loader's own one-line message
             raise reader.bad(f"{where}.name", str(exc)) from None
-        return [(inst.name, source, None)]
+        return [(inst.name, source, None, None)]
     options = dict(entry["generate"])
     if "seed" in options:
         raise reader.bad(f"{where}.generate.seed", "not here: the entry's 'seeds' gives the seeds")
@@ -286,15 +295,30 @@ def _entry(
         options["params"] = DATASET_PARAMETERS[options["params"]]
     if isinstance(options.get("area_km"), list):
         options["area_km"] = tuple(options["area_km"])
-    out: list[tuple[str, str | None, tuple[tuple[str, Any], ...] | None]] = []
+    out: list[Entry] = []
     for seed in entry.get("seeds", [0]):
         kw = {**options, "seed": seed}
         try:
             name = generate(**kw).name
         except ParameterError as exc:
             raise _generator_refused(reader, exc, where) from None
-        out.append((name, None, tuple(sorted(kw.items()))))
+        out.append((name, None, tuple(sorted(kw.items())), None))
     return out
+
+
+def _library(reader: _Reader, entry: dict[str, Any], where: str) -> list[Entry]:
+    """The instances of a ``library`` entry: one name, or every one for ``"all"``."""
+    from .library import names
+
+    if "seeds" in entry:
+        raise reader.bad(f"{where}.seeds", "only for a 'generate' entry")
+    chosen = names() if entry["library"] == "all" else [entry["library"]]
+    if chosen[0] not in names():
+        raise reader.bad(
+            f"{where}.library",
+            f"{shown(chosen[0])} is not a library instance (uavplan library list names them)",
+        )
+    return [(name, None, None, name) for name in chosen]
 
 
 def _generator_refused(reader: _Reader, exc: ParameterError, where: str) -> GridError:

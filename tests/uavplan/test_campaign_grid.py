@@ -106,7 +106,7 @@ def test_an_instance_file_is_found_beside_the_grid(tmp_path, dataset2):
         ("methods = ['label']\nseeds = [-1]\n[[instances]]\nname='dataset1'",
          "seeds: expected non-negative integers, got -1"),
         (ONE + "name='dataset1'\ngenerate={}",
-         "instances[1]: give exactly one of 'name' and 'generate'"),
+         "instances[1]: give exactly one of 'name', 'generate' and 'library'"),
         ("methods = ['label']\n[[instances]]\nname='dataset1'\n[[instances]]\nname='dataset1'",
          "instances: instance \"dataset1\" appears twice"),
         (ONE + "generate={area_km=-1}",
@@ -150,7 +150,7 @@ def test_an_instance_file_is_found_beside_the_grid(tmp_path, dataset2):
          "instances[1].seeds: only for a 'generate' entry (randomised methods take the "
          "top-level 'seeds')"),
         (ONE + "name = 'dataset1'\ncolor = 1",
-         "instances[1].color: unknown key (known: generate, name, seeds)"),
+         "instances[1].color: unknown key (known: generate, library, name, seeds)"),
         (ONE + "generate = 3",
          "instances[1].generate: expected a table of generate() keywords, got 3"),
         (ONE + "generate = { area_km = '20' }",
