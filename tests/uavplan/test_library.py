@@ -244,3 +244,17 @@ def test_two_files_of_one_run_and_non_strict_json_are_refused(tmp_path):
     (tmp_path / "c.json").write_text('{"runtime_s": NaN}', encoding="utf-8")
     with pytest.raises(LibraryError, match="not strict JSON"):
         library.read_run(tmp_path / "c.json")
+
+
+def test_the_examples_run():
+    """The Examples of names() and front() give the output they show."""
+    import doctest
+
+    from uavplan.library import catalogue
+    from uavplan.library import fronts as fronts_module
+
+    for func in (catalogue.names, fronts_module.front):
+        tests = doctest.DocTestFinder(recurse=False).find(func, func.__name__, globs={})
+        assert [t for t in tests if t.examples]
+        for test in tests:
+            assert doctest.DocTestRunner().run(test).failed == 0
