@@ -31,7 +31,7 @@ SMALL = [
 
 MEDIUM = [
     "p1-0100km-d061-v50-u25-z000-s1",
-    "p1-0100km-d061-v50-u25-z010-s1",
+    "p2-0100km-d120-v70-u25-z015-s5",
     "p2-0050km-d120-v50-u50-z005-s5",
 ]
 """Larger ones, proved again in the slow tests."""

@@ -10,7 +10,7 @@ or ``[x, y]``), ``density`` (points per km²), ``vertical_share``, ``unreliable_
 every key is required. The name is made from the settings (:func:`name_of`), so that it says
 what the instance is::
 
-    p1-0100km-d061-v50-u25-z010-s1
+    p1-0100km-d061-v50-u25-z040-s1
     |  |      |    |   |   |    seed
     |  |      |    |   |   no-fly zones (count)
     |  |      |    |   unreliable share (%)
