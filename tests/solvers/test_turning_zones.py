@@ -288,7 +288,8 @@ def test_no_zones_no_change():
     assert_same_front(pairs(raw.points), oracle.front(inst, SET))
 
 
-GENERATED = [(seed, area, zones) for seed, area, zones in [(1, 25, 10), (2, 30, 20), (3, 40, 30)]]
+GENERATED = [(3, 25, 30), (5, 30, 30), (0, 40, 30), (2, 40, 30), (3, 40, 30)]
+"""(seed, area in km, zones): instances whose Problem 2 front the zones change."""
 
 
 @pytest.mark.slow
@@ -303,6 +304,7 @@ def test_routes_agree_on_generated_instances(seed, area, zones):
     assert label.status is milp.status
     assert label.status in (Status.OPTIMAL, Status.INFEASIBLE)
     assert_same_front(pairs(label.front), pairs(milp.front))
+    assert label.stats["zone_blocked"] > 0  # the zones are in the way of some flown legs
     for p in [*label.front, *milp.front]:
         assert check(inst, p.path, problem=2, turning=turning).feasible
 
