@@ -57,7 +57,8 @@ def run_heuristic(
     if method not in HEURISTICS:
         raise ValueError(f"unknown heuristic {method!r} (expected one of {', '.join(HEURISTICS)})")
     began = time.perf_counter()
-    issue = reachability_issue(instance if turning is None else relaxation_of(instance, turning))
+    legs = instance if turning is None else relaxation_of(instance, turning)
+    issue = reachability_issue(legs, cores=legs is not instance)
     if issue is not None:
         took = time.perf_counter() - began
         return HeuristicResult(

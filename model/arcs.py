@@ -195,8 +195,12 @@ class CandidateArcs:
         return needed
 
 
-def reachability_issue(instance: Instance) -> str | None:
+def reachability_issue(instance: Instance, cores: bool = False) -> str | None:
     """Return why no path from A to B can exist under the leg-length limits, or ``None``.
+
+    ``cores`` says that ``instance`` is a Problem 2 relaxation whose zones are the cores of
+    the real ones (:func:`~uavplan.solvers.turning_zones.relaxation_of`), so that the reason
+    names them as such.
 
     Only candidate arcs can ever be flown (a leg whose ``delta * d`` alone breaks its head's
     limits is dropped by the error rule); if no chain of them joins A to B, every path is
@@ -210,6 +214,11 @@ def reachability_issue(instance: Instance) -> str | None:
         return None
     p = instance.params
     zones = ", none entering a no-fly zone," if instance.zones else ""
+    if instance.zones and cores:
+        zones = (
+            ", none entering the core of a no-fly zone (the zone shrunk by twice the turning "
+            "radius, which every flight of such a leg enters),"
+        )
     return (
         "A -> B is impossible under these thresholds: legs into vertical points are at most "
         f"{p.max_leg(Kind.VERTICAL):g} m, into horizontal points at most "

@@ -143,7 +143,8 @@ def run(instance: Instance, job: Task) -> Result:
     """Run a validated task (steps 2 to 4 of the module docstring)."""
     began = time.perf_counter()
     given_incumbents(instance, job)
-    issue = reachability_issue(legs_of(instance, job))
+    legs = legs_of(instance, job)
+    issue = reachability_issue(legs, cores=legs is not instance)
     if issue is not None:
         return unreachable(instance, job, issue, time.perf_counter() - began)
     job = heuristic_start(instance, job)
