@@ -187,19 +187,20 @@ def test_zone_grazing_the_flight(seed, turning, kind):
     assert_routes_equal_brute_force(inst.with_zones([zone]), turning)
 
 
-# The paper's model widens the band between the optima: the MILP route takes minutes here.
+# The paper's model widens the band between the optima, which the MILP route lists sequence by
+# sequence: on the 15-point instances it takes minutes with or without zones, so it runs on
+# 10-point ones (seconds each); the label route runs on both.
 PAPER_ROUTES = [
-    pytest.param(seed, methods, marks=[pytest.mark.slow] if "milp" in methods else [])
-    for seed in (2, 6, 11)
-    for methods in (("label",), ("milp",))
+    *((seed, ("label",), 13) for seed in (2, 6, 11)),
+    *((seed, ("label", "milp"), 8) for seed in (6, 8)),
 ]
 
 
-@pytest.mark.parametrize(("seed", "methods"), PAPER_ROUTES)
-def test_paper_model_tests_the_chord(seed, methods):
+@pytest.mark.parametrize(("seed", "methods", "inner"), PAPER_ROUTES)
+def test_paper_model_tests_the_chord(seed, methods, inner):
     """Under the paper's model a zone on a chord of the optimum blocks that leg, and one
     grazing a chord does not: each route gives the brute force's front."""
-    inst = small(seed)
+    inst = random_instance(seed, n=inner, size=40_000.0, width=0.3)
     raw = turning_front(inst, PAPER)
     if not raw.points:
         pytest.skip("nothing flies under the paper's model here")
