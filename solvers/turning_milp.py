@@ -69,7 +69,7 @@ from .backends import SolveRequest, make_backend
 from .gate import CheckerRejected
 from .known_paths import KnownPaths, pareto_points
 from .milp_drivers import milp_front
-from .milp_run import LENGTH, within_margin
+from .milp_run import LENGTH, enters_zone, within_margin
 from .result import Result
 from .status import Status, Stop
 from .task import Task
@@ -130,7 +130,12 @@ class _Enumeration:
         straight = check(relaxed, ids)
         if not straight.feasible:
             margin = 2.0 * relaxed.rule.milp_margin
-            if source != "the MILP" or not within_margin(relaxed, rows, margin):
+            # A leg into a zone of the relaxation (a core) is no margin case: those leave its arcs.
+            if (
+                source != "the MILP"
+                or enters_zone(relaxed, rows)
+                or not within_margin(relaxed, rows, margin)
+            ):
                 raise CheckerRejected(
                     f"{source} returned path {ids}, infeasible even in Problem 1: "
                     f"{straight.first_violation}"
