@@ -31,6 +31,7 @@ def test_every_command_has_a_runner():
         "generate",
         "export-model",
         "bench",
+        "library",
         "verify",
         "report",
     ]

@@ -1,5 +1,6 @@
 """Tests of the argument parser: its choices, defaults and help are the registry's."""
 
+import argparse
 import re
 
 import pytest
@@ -160,8 +161,18 @@ def test_version_prints_the_packages_version(run_cli):
     assert (ran.code, ran.out, ran.err) == (0, f"uavplan {uavplan.__version__}\n", "")
 
 
+def leaf_parsers(parser, command):
+    """The parsers that end a command line of ``command``: its own, or each of its
+    subcommands' (``library list``, ``library get``, ...)."""
+    own = subparser(parser, command)
+    nested = [a for a in own._actions if isinstance(a, argparse._SubParsersAction)]
+    return list(nested[0].choices.values()) if nested else [own]
+
+
 @pytest.mark.parametrize("command", list(COMMANDS))
 def test_every_command_takes_quiet(parser, command):
-    """--quiet is a flag of each command, off by default, so scripts can pass it to any."""
-    flag = action(parser, command, "--quiet")
-    assert flag.default is False and flag.nargs == 0
+    """--quiet is a flag of each command (of each subcommand of one that has them), off by
+    default, so scripts can pass it to any."""
+    for leaf in leaf_parsers(parser, command):
+        flag = leaf._option_string_actions["--quiet"]
+        assert flag.default is False and flag.nargs == 0
