@@ -23,14 +23,17 @@ def _cli_reference():
 
 
 def test_cli_reference_lists_every_command():
-    """The CLI reference renders uavplan and every subcommand of COMMANDS, with its usage."""
+    """The CLI reference renders uavplan and every subcommand of COMMANDS, with its usage, and
+    each subcommand of one that has them (``library list``, ``library get``, ...)."""
     sections = _cli_reference().sections()
     names = [name for name, _usage, _help in sections]
     assert names[0] == "uavplan"
-    assert sorted(names[1:]) == sorted(COMMANDS)
+    assert sorted(n for n in names[1:] if " " not in n) == sorted(COMMANDS)
+    assert {"library list", "library get", "library score"} <= set(names)
     for name, usage, text in sections[1:]:
+        words = len(name.split()) + 1
         assert usage.startswith(f"usage: uavplan {name}")
-        assert usage.split()[1:3] == text.split()[1:3]
+        assert usage.split()[1 : 1 + words] == text.split()[1 : 1 + words]
 
 
 def test_cli_reference_page_uses_the_directive():

@@ -1,6 +1,7 @@
 """The ``uavplan-cli`` directive: the CLI reference, rendered from the parser itself.
 
-Each subcommand of ``uavplan.cli.parser.build_parser()`` gets a section with its usage and
+Each subcommand of ``uavplan.cli.parser.build_parser()`` (and each subcommand of one, such as
+``library list``) gets a section with its usage and
 its full ``--help`` text, as ``uavplan COMMAND --help`` prints them at a width of 100
 columns, so that the reference cannot drift from the command line. :func:`sections` is what
 the directive renders; ``tests/test_docs.py`` checks it lists every command of
@@ -44,6 +45,17 @@ def sections() -> list[tuple[str, str, str]]:
             if isinstance(action, argparse._SubParsersAction):
                 for name, sub in action.choices.items():
                     out.append((name, sub.format_usage(), sub.format_help()))
+                    out.extend(_nested(name, sub))
+    return out
+
+
+def _nested(name: str, parser: argparse.ArgumentParser) -> list[tuple[str, str, str]]:
+    """``(name, usage, help)`` of each subcommand of a subcommand (``library list``, ...)."""
+    out = []
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for child, sub in action.choices.items():
+                out.append((f"{name} {child}", sub.format_usage(), sub.format_help()))
     return out
 
 
@@ -56,7 +68,9 @@ class CliReference(Directive):
         result: list[nodes.Node] = []
         for name, _usage, text in sections():
             title = name if name == "uavplan" else f"uavplan {name}"
-            section = nodes.section(ids=[nodes.make_id(f"cli-{name}")], names=[title])
+            section = nodes.section(
+                ids=[nodes.make_id(f"cli-{name.replace(' ', '-')}")], names=[title]
+            )
             section += nodes.title(text=title)
             block = nodes.literal_block(text.rstrip(), text.rstrip())
             block["language"] = "text"
