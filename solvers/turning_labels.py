@@ -101,7 +101,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..model import Instance, Turning
+from ..model import Instance, Parameters, Turning
 from .budget_cost_to_go import BudgetCostToGo
 from .cost_to_go import CostToGo
 from .known_paths import KnownPaths, Point, pareto_points
@@ -288,19 +288,27 @@ def _margin_paths(
     unflown = [k for k, _, rows in relaxation if not flight.rows(rows)[0]]
     if not unflown:
         return
-    p = instance.params
     for margin in margins:
-        tight = replace(
-            p, alpha1=p.alpha1 - margin, alpha2=p.alpha2 - margin, beta1=p.beta1 - margin,
-            beta2=p.beta2 - margin, theta=p.theta - margin,
-        )  # fmt: skip
-        if min(tight.alpha1, tight.alpha2, tight.beta1, tight.beta2, tight.theta) <= 0:
+        tight = _lowered(instance.params, margin)
+        if tight is None:
             continue
         front = label_front(instance.with_params(tight), max_corrections=max(unflown))
         for _, _, rows in front.points:
             ok, length = flight.rows(rows)
             if ok:
                 known.add(len(rows) - 2, length, rows)
+
+
+def _lowered(p: Parameters, margin: float) -> Parameters | None:
+    """The parameters with every limit lowered by ``margin`` (``None``: one would not stay
+    positive)."""
+    tight = replace(
+        p, alpha1=p.alpha1 - margin, alpha2=p.alpha2 - margin, beta1=p.beta1 - margin,
+        beta2=p.beta2 - margin, theta=p.theta - margin,
+    )  # fmt: skip
+    if min(tight.alpha1, tight.alpha2, tight.beta1, tight.beta2, tight.theta) <= 0:
+        return None
+    return tight
 
 
 def _around_zones(
@@ -314,12 +322,8 @@ def _around_zones(
     and its fronts with every limit lowered by each margin: the relaxation's paths may cross
     a zone, these keep their chords out of every one, so their flown legs seldom enter."""
     for margin in (0.0, *margins):
-        p = instance.params
-        tight = replace(
-            p, alpha1=p.alpha1 - margin, alpha2=p.alpha2 - margin, beta1=p.beta1 - margin,
-            beta2=p.beta2 - margin, theta=p.theta - margin,
-        )  # fmt: skip
-        if min(tight.alpha1, tight.alpha2, tight.beta1, tight.beta2, tight.theta) <= 0:
+        tight = _lowered(instance.params, margin)
+        if tight is None:
             continue
         around = instance if margin == 0.0 else instance.with_params(tight)
         for _, _, rows in label_front(around, max_corrections=max_corrections).points:
