@@ -41,7 +41,7 @@ from ..model import Instance
 from ..model.files import atomic_path
 from ..model.own_format import own_text
 from ..model.strict_json import finite
-from ..model.zones import zone_to_dict
+from ..model.zones import as_zones, zone_to_dict
 from .result import Result
 from .task import Task
 
@@ -166,7 +166,23 @@ def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
     except ValueError as exc:
         raise CertificateError(f"{label}: not a JSON document ({exc})") from None
     validate(document, label)
+    _zones_valid(document, label)
     return document  # type: ignore[no-any-return]
+
+
+def _zones_valid(document: dict[str, Any], label: str) -> None:
+    """Refuse a document whose zones the schema admits but no instance could hold (a
+    non-positive radius, an inverted box), naming the zone and its field."""
+    listed = document["instance"].get("zones")
+    if not listed:
+        return
+    try:
+        as_zones(listed)
+    except ValueError as exc:
+        zone, reason = str(exc).split(": ", 1)
+        raise CertificateError(
+            f"{label}: field instance.zones[{zone.split()[1]}]: {reason}"
+        ) from None
 
 
 def validate(document: object, label: str) -> None:

@@ -73,6 +73,21 @@ def test_a_tampered_zone_in_the_certificate_is_refused(run_cli, zoned):
     assert ran.code == 1 and "29 zones listed, the instance has 30" in ran.out
 
 
+def test_a_certificate_with_an_impossible_zone_is_malformed(run_cli, zoned):
+    """A zone no instance could hold (a negative radius) makes the certificate malformed:
+    exit 2, one line naming the file, the zone and the field."""
+    doc = json.loads((zoned / "c.json").read_text())
+    k = next(i for i, z in enumerate(doc["instance"]["zones"]) if "radius" in z)
+    doc["instance"]["zones"][k]["radius"] = -1.0
+    (zoned / "bad.json").write_text(json.dumps(doc))
+    ran = run_cli("verify", "bad.json")
+    assert (ran.code, ran.out) == (2, "")
+    assert ran.err == (
+        f"uavplan: error: bad.json: field instance.zones[{k}]: field 'radius': must be "
+        "positive, got -1.0\n"
+    )
+
+
 def test_a_tampered_zone_in_the_instance_is_refused(run_cli, zoned):
     """An instance file whose zone was widened onto the certified path fails verify against
     the certificate with exit 1, naming the zone, and check then names the zone the path
