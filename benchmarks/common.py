@@ -12,6 +12,8 @@ import multiprocessing as mp
 import os
 import platform
 import resource
+import shutil
+import subprocess
 import sys
 import time
 from collections.abc import Callable
@@ -100,3 +102,22 @@ def report(table: pd.DataFrame, csv: str | None, floats: str = "{:.3f}") -> None
             table.to_csv(tmp, index=False, float_format=lambda x: floats.format(x))
         with atomic_path(str(Path(csv).with_suffix(".machine.txt"))) as tmp:
             Path(tmp).write_text(header() + "\n", encoding="utf-8")
+
+
+def package_at(rev: str, into: Path) -> Path:
+    """The package at git revision ``rev`` laid out as it installs (``src/uavplan`` with
+    ``model/``, ``solvers/``, ``heuristics/`` and ``data/`` as its subpackages), unpacked with
+    ``git archive`` under ``into``: put the returned folder first on ``PYTHONPATH`` to import
+    the old code beside the new."""
+    root = Path(__file__).resolve().parents[1]
+    tree = into / "tree"
+    tree.mkdir()
+    archive = subprocess.run(
+        ["git", "-C", str(root), "archive", rev], check=True, capture_output=True
+    ).stdout
+    subprocess.run(["tar", "-x", "-C", str(tree)], input=archive, check=True)
+    pkg = into / "pkg"
+    shutil.copytree(tree / "src" / "uavplan", pkg / "uavplan")
+    for sub in ("model", "solvers", "heuristics", "data"):
+        (pkg / "uavplan" / sub).symlink_to(tree / sub)
+    return pkg

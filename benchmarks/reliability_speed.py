@@ -44,7 +44,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -52,9 +51,8 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
-from common import report
+from common import package_at, report
 
-ROOT = Path(__file__).resolve().parents[1]
 BASELINE = "bbc5988"
 """The last revision before the outcome-distribution label-setting and the all-fail corners."""
 
@@ -82,21 +80,6 @@ ROWS = {
     "prob1": ("dataset2", "prob1", ("bnb", "outcome-label")),
     "continental": ("generated:1000:7", "prob1", ("label", "label")),
 }
-
-
-def _old_tree(rev: str, into: Path) -> Path:
-    """The package at ``rev`` laid out as it installs (src/uavplan with its subpackages)."""
-    tree = into / "tree"
-    tree.mkdir()
-    archive = subprocess.run(
-        ["git", "-C", str(ROOT), "archive", rev], check=True, capture_output=True
-    ).stdout
-    subprocess.run(["tar", "-x", "-C", str(tree)], input=archive, check=True)
-    pkg = into / "pkg"
-    shutil.copytree(tree / "src" / "uavplan", pkg / "uavplan")
-    for sub in ("model", "solvers", "heuristics", "data"):
-        (pkg / "uavplan" / sub).symlink_to(tree / sub)
-    return pkg
 
 
 def _run(pythonpath: Path | None, name: str, method: str, objective: str, limit: float) -> dict:
@@ -128,7 +111,7 @@ def main() -> None:
     rows: list[dict[str, Any]] = []
     olds: dict[tuple[str, str, str], dict] = {}  # an old run two rows share is made once
     with tempfile.TemporaryDirectory() as tmp:
-        old_pkg = _old_tree(args.baseline, Path(tmp))
+        old_pkg = package_at(args.baseline, Path(tmp))
         for row in args.rows:
             name, objective, (old_method, new_method) = ROWS[row]
             key = (name, old_method, objective)

@@ -42,7 +42,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -51,9 +50,7 @@ from pathlib import Path
 from typing import Any
 
 import pandas as pd
-from common import report
-
-ROOT = Path(__file__).resolve().parents[1]
+from common import package_at, report
 
 
 def _best(repeat: int, work) -> float:
@@ -119,25 +116,10 @@ def measure(
     }
 
 
-def _package_at(rev: str, into: Path) -> Path:
-    """The package at git revision ``rev``, importable from the returned folder."""
-    tree = into / "tree"
-    tree.mkdir()
-    archive = subprocess.run(
-        ["git", "-C", str(ROOT), "archive", rev], check=True, capture_output=True
-    ).stdout
-    subprocess.run(["tar", "-x", "-C", str(tree)], input=archive, check=True)
-    pkg = into / "pkg"
-    shutil.copytree(tree / "src" / "uavplan", pkg / "uavplan")
-    for sub in ("model", "solvers", "heuristics", "data"):
-        (pkg / "uavplan" / sub).symlink_to(tree / sub)
-    return pkg
-
-
 def baseline(rev: str, args: argparse.Namespace, counts: list[int]) -> dict[int, float]:
     """``arcs_seconds`` by the package at ``rev``, in a child process."""
     with tempfile.TemporaryDirectory() as tmp:
-        env = dict(os.environ, PYTHONPATH=str(_package_at(rev, Path(tmp))))
+        env = dict(os.environ, PYTHONPATH=str(package_at(rev, Path(tmp))))
         child = [
             sys.executable, __file__, "--child", "--repeat", str(args.repeat),
             "--area-km", str(args.area_km), "--zone-radius", *map(str, args.zone_radius),
