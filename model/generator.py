@@ -46,6 +46,9 @@ CONTEST_DENSITY = 611 / 10_000.0
 CONTEST_UNRELIABLE_SHARE = 148 / 611
 """Share of unreliable correction points in data set 1."""
 
+ZONE_RADIUS = (1000.0, 5000.0)
+"""The default range of the zones' radii (m)."""
+
 HEIGHT = 10_000.0
 """Height of the generated volume (m), as in the contest."""
 
@@ -63,7 +66,7 @@ def generate(
     params: Parameters | None = None,
     name: str | None = None,
     zones: int = 0,
-    zone_radius: tuple[float, float] = (1000.0, 5000.0),
+    zone_radius: tuple[float, float] | None = None,
 ) -> Instance:
     """Draw a contest-like instance.
 
@@ -86,7 +89,8 @@ def generate(
     zones
         Number of no-fly zones (default 0).
     zone_radius
-        Range ``(low, high)`` of the zones' radii (m), ``0 < low <= high``.
+        Range ``(low, high)`` of the zones' radii (m), ``0 < low <= high``; default
+        :data:`ZONE_RADIUS`. Only with ``zones``: given without them it is refused.
 
     Raises
     ------
@@ -96,7 +100,7 @@ def generate(
         points (a ``density`` error when the density is above the contest's).
     """
     x_km, y_km = _checked(area_km, seed, density, vertical_share, unreliable_share)
-    _checked_zones(zones, zone_radius)
+    zone_radius = _checked_zones(zones, zone_radius)
     # The rule is the Instance's; checked here too, so that it is refused before any drawing,
     # as a ParameterError like every other argument.
     if name is not None and name_issue(name) is not None:
@@ -150,12 +154,17 @@ def _draw_zones(
     return tuple(out)
 
 
-def _checked_zones(zones: int, zone_radius: tuple[float, float]) -> None:
-    """Refuse a bad zone count or radius range (a :class:`ParameterError`)."""
+def _checked_zones(zones: int, zone_radius: tuple[float, float] | None) -> tuple[float, float]:
+    """The radius range to draw from; refuse a bad zone count or radius range, or a range
+    given without zones (a :class:`ParameterError`)."""
     if isinstance(zones, bool) or not isinstance(zones, (int, np.integer)) or zones < 0:
         raise ParameterError("zones", f"must be a non-negative integer, got {zones!r}")
     if zones > 100_000:
         raise ParameterError("zones", f"at most 100000, got {zones!r}")
+    if zone_radius is None:
+        return ZONE_RADIUS
+    if not zones:
+        raise ParameterError("zone_radius", "applies only with zones (give zones > 0)")
     try:
         low, high = (float(r) for r in zone_radius)
     except (TypeError, ValueError):
@@ -166,6 +175,7 @@ def _checked_zones(zones: int, zone_radius: tuple[float, float]) -> None:
         raise ParameterError(
             "zone_radius", f"expected 0 < low <= high, both finite, got {zone_radius!r}"
         )
+    return low, high
 
 
 def _checked(

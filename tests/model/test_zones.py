@@ -8,9 +8,9 @@ import math
 import numpy as np
 import pytest
 
-from uavplan.model import InstanceError, load
+from uavplan.model import InstanceError, ParameterError, load
 from uavplan.model.flown_leg import turn_leg
-from uavplan.model.generator import generate
+from uavplan.model.generator import ZONE_RADIUS, generate
 from uavplan.model.own_format import own_text, parse_own
 from uavplan.model.zones import (
     _SEGMENT_TESTS,
@@ -500,3 +500,15 @@ def test_generator_crowded_zones_avoid_a_and_b() -> None:
         inst = generate(10, seed=seed, zones=60, zone_radius=(3000.0, 6000.0))
         for row in (inst.start, inst.end):
             assert inst.zone_set.containing(inst.coords[row]) == -1
+
+
+def test_generator_refuses_a_zone_radius_without_zones() -> None:
+    """A radius range given with no zones would be ignored, so it is refused; the default
+    range is :data:`ZONE_RADIUS`."""
+    with pytest.raises(ParameterError, match="zone_radius") as err:
+        generate(10, seed=1, zone_radius=(500.0, 800.0))
+    assert err.value.field == "zone_radius"
+    inst = generate(40, seed=3, zones=20)
+    low, high = ZONE_RADIUS
+    assert all(low <= z.radius <= high for z in inst.zones if not isinstance(z, Box))
+    assert inst == generate(40, seed=3, zones=20, zone_radius=ZONE_RADIUS)

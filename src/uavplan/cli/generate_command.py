@@ -29,7 +29,7 @@ def run(args: argparse.Namespace) -> int:
             params=params,
             name=args.name,
             zones=args.zones,
-            zone_radius=tuple(args.zone_radius),
+            zone_radius=None if args.zone_radius is None else tuple(args.zone_radius),
         )
     except ParameterError as exc:
         raise UsageError(f"--{exc.field.replace('_', '-')}: {exc.reason}") from None

@@ -372,9 +372,8 @@ def _add_files(sub: argparse._SubParsersAction) -> None:
         "--zone-radius",
         type=float,
         nargs=2,
-        default=[1000.0, 5000.0],
         metavar=("LOW", "HIGH"),
-        help="range of the zones' radii in metres (default: 1000 5000)",
+        help="range of the zones' radii in metres, only with --zones (default: 1000 5000)",
     )
     g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>[-z<N>])")
     g.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN)
