@@ -29,7 +29,9 @@ Every key and the values it takes (:mod:`uavplan.campaign_grid` declares them on
   or ``"all"`` for every one) and ``generate``, a table of ``area_km`` (a positive number of km, or
   two of them ``[x, y]``), ``density`` (a number >= 0 per km²), ``vertical_share`` and
   ``unreliable_share`` (numbers in [0, 1]), ``params`` (a parameter set's name, or a table of
-  :class:`~uavplan.model.Parameters` values over data set 1's) and ``name``; a ``generate``
+  :class:`~uavplan.model.Parameters` values over data set 1's), ``zones`` (a count of no-fly
+  zones) and ``zone_radius`` (``[low, high]`` in m, only with ``zones``) and ``name``; a
+  ``generate``
   entry's ``seeds`` (as above, default ``[0]``) give one instance each.
 
 Numbers must be finite, and TOML's ``true`` and ``false`` are not numbers. Anything else is a

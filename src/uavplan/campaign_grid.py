@@ -163,6 +163,14 @@ GENERATE_KEYS: dict[str, Check] = {
     "unreliable_share": _number("a number in [0, 1]", lambda v: 0 <= v <= 1),
     "params": _params,
     "name": _name("a non-empty name"),
+    "zones": _expect(
+        "a non-negative integer",
+        lambda v: isinstance(v, int) and not isinstance(v, bool) and v >= 0,
+    ),
+    "zone_radius": _expect(
+        "two positive numbers [low, high] (m)",
+        lambda v: isinstance(v, list) and len(v) == 2 and all(_real(r) and r > 0 for r in v),
+    ),
 }
 """The keywords of :func:`uavplan.model.generate` a ``generate`` table may give; its ``seed``
 is each of the entry's ``seeds``. The generator's own checks (sizes among them) still apply."""
@@ -293,8 +301,9 @@ def _entry(reader: _Reader, entry: Any, where: str) -> list[Entry]:
         options["params"] = _overrides(reader, options["params"], f"{where}.generate.params")
     elif "params" in options:
         options["params"] = DATASET_PARAMETERS[options["params"]]
-    if isinstance(options.get("area_km"), list):
-        options["area_km"] = tuple(options["area_km"])
+    for key in ("area_km", "zone_radius"):
+        if isinstance(options.get(key), list):
+            options[key] = tuple(options[key])
     out: list[Entry] = []
     for seed in entry.get("seeds", [0]):
         kw = {**options, "seed": seed}

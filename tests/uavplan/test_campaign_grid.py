@@ -10,7 +10,7 @@ from uavplan.campaign_grid import (
     randomised,
     read_grid,
 )
-from uavplan.model import DATASET_PARAMETERS, write_instance
+from uavplan.model import DATASET_PARAMETERS, generate, write_instance
 from uavplan.solvers import registry
 
 from grids import write_grid
@@ -56,6 +56,18 @@ def test_every_generate_key_reaches_the_generator(tmp_path):
         "name": "small",
         "seed": 3,
     }
+
+
+def test_a_generate_table_draws_no_fly_zones(tmp_path):
+    """``zones`` and ``zone_radius`` reach the generator (the radii as a pair); a radius range
+    without zones is the generator's refusal, naming the entry's key."""
+    text = ONE + "generate = { area_km = 20, zones = 4, zone_radius = [500, 900] }"
+    (run,) = read_grid(write_grid(tmp_path, text))
+    assert dict(run.generate or ())["zone_radius"] == (500, 900)
+    inst = generate(**dict(run.generate or ()))
+    assert len(inst.zones) == 4 and inst.name.endswith("-z4")
+    with pytest.raises(GridError, match=r"instances\[1\]\.generate\.zone_radius"):
+        read_grid(write_grid(tmp_path, ONE + "generate = { area_km = 20, zone_radius = [5, 9] }"))
 
 
 @pytest.mark.parametrize(
