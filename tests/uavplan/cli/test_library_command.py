@@ -4,6 +4,7 @@ their output, files and exit codes."""
 import json
 
 import pandas as pd
+import pytest
 
 from uavplan import library
 from uavplan.model import load
@@ -109,6 +110,16 @@ def test_score_an_unknown_instance_is_exit_2(run_cli):
     """--instances with a name not in the library: exit 2, one line."""
     ran = run_cli("library", "score", "--instances", "nope")
     assert ran.code == 2 and ran.err.count("\n") == 1 and "'nope'" in ran.err
+
+
+@pytest.mark.parametrize("flag", ["--generations", "--population"])
+def test_score_refuses_ga_settings_without_a_ga(run_cli, flag):
+    """A GA setting with only the A* variants chosen would be ignored: exit 2, one line, and
+    nothing run or written."""
+    ran = run_cli("library", "score", "--methods", "astar", flag, "5", "-o", "s.csv")
+    assert (ran.code, ran.out) == (2, "")
+    assert ran.err == f"uavplan: error: {flag}: applies only to the GAs, and none is run\n"
+    assert ran.written() == []
 
 
 def test_bench_measures_library_instances_against_the_stored_front(run_cli, tmp_path):
