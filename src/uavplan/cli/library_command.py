@@ -11,7 +11,6 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from ..campaign_grid import randomised
 from ..heuristics import HEURISTICS
 from ..library import LibraryError, definition, front, load, names, read_runs, score
 from ..model.files import atomic_path
@@ -89,10 +88,6 @@ def _score(args: argparse.Namespace) -> int:
     if args.seeds < 1:
         raise UsageError(f"--seeds: must be at least 1, got {args.seeds}")
     methods = HEURISTICS if args.methods is None else args.methods
-    if not any(randomised(m) for m in methods):
-        for flag in ("generations", "population"):
-            if getattr(args, flag) is not None:
-                raise UsageError(f"--{flag}: applies only to the GAs, and none is run")
     runs = read_runs(args.runs or [])
     chosen = args.instances or None
     if chosen is not None:

@@ -46,6 +46,7 @@ from ..heuristics import HEURISTICS, run_heuristic
 from ..model import Instance, check
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
+from ..solvers.registry import options_of
 from .catalogue import LibraryError, definition, definitions
 from .fronts import StoredFront, front
 
@@ -320,7 +321,7 @@ def score(
     Raises
     ------
     LibraryError
-        For an unknown name, method or problem.
+        For an unknown name, method or problem, or a GA option with no GA among the methods.
     CertificationError
         If a path beats a certified front.
     """
@@ -331,6 +332,9 @@ def score(
             raise LibraryError(f"method: unknown heuristic {m!r} (known: {', '.join(HEURISTICS)})")
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
         raise LibraryError(f"seeds: expected a positive integer, got {seeds!r}")
+    for name, value in (("generations", generations), ("population", population)):
+        if value is not None and not any(name in options_of(1, m, None) for m in methods):
+            raise LibraryError(f"{name}: applies only to the GAs, and none is run")
     chosen = list(definitions()) if names is None else list(names)
     for name in chosen:
         definition(name)

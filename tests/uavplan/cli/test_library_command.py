@@ -118,7 +118,7 @@ def test_score_refuses_ga_settings_without_a_ga(run_cli, flag):
     nothing run or written."""
     ran = run_cli("library", "score", "--methods", "astar", flag, "5", "-o", "s.csv")
     assert (ran.code, ran.out) == (2, "")
-    assert ran.err == f"uavplan: error: {flag}: applies only to the GAs, and none is run\n"
+    assert ran.err == f"uavplan: error: {flag[2:]}: applies only to the GAs, and none is run\n"
     assert ran.written() == []
 
 
