@@ -40,8 +40,14 @@ Size, at most :data:`MAX_POINTS` points (A and B included)
     memory. Denser points or looser limits give more arcs per point: the bound is on points,
     which is all a loader can know before the arcs are built.
 Names
-    Any string without control or line-break characters (:func:`name_issue`): the own format
-    writes the name on one header line and reads it back as the same string.
+    One rule for every name the model holds, an instance's and a zone's (:func:`name_issue`):
+    letters, marks, numbers, punctuation, symbols and spaces, and nothing else -- no control
+    character (a line break, a tab), no format character (the bidirectional controls such as
+    U+202E, which reverse how the text after them is shown; zero-width joiners and marks), no
+    line or paragraph separator, no lone surrogate (not writable as UTF-8), no private-use or
+    unassigned code point. The own format then writes a name on one header line or zone line
+    and reads it back as the same string, and a name shown in a message, a figure or a report
+    reads as what it holds.
 """
 
 from __future__ import annotations
@@ -69,9 +75,14 @@ MAX_CAP = 1e6
 MAX_POINTS = 500_000
 """The most points an instance may have, A and B included (module docstring)."""
 
-_REFUSED_CATEGORIES = ("Cc", "Cs", "Zl", "Zp")
-"""Control characters, lone surrogates (not writable as UTF-8) and the line and paragraph
-separators: every character that ``str.splitlines`` breaks a line on is among them."""
+_REFUSED_CATEGORIES = frozenset(("Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp"))
+"""The Unicode categories no name may hold: control, format, surrogate, private-use and
+unassigned code points, and the line and paragraph separators. Every character that
+``str.splitlines`` breaks a line on is among them, and so is every bidirectional control."""
+
+
+REFUSED_IN_NAMES = "must not contain control, format, line-break or unassigned characters"
+"""What :func:`name_issue` says of a refused name, before the character it found."""
 
 
 def id_issue(value: float) -> str | None:
@@ -98,12 +109,12 @@ def points_issue(count: int) -> str | None:
 
 
 def name_issue(name: object) -> str | None:
-    """Why ``name`` is not an accepted instance name, or ``None``."""
+    """Why ``name`` is not an accepted name (of an instance, of a zone), or ``None``."""
     if not isinstance(name, str):
         return f"expected a string, got {name!r}"
     for i, char in enumerate(name):
         if unicodedata.category(char) in _REFUSED_CATEGORIES:
-            return f"must not contain control or line-break characters, got {char!r} at {i}"
+            return f"{REFUSED_IN_NAMES}, got {char!r} at {i}"
     return None
 
 

@@ -85,7 +85,7 @@ def generate(
         Error-model parameters (default: data set 1's).
     name
         Name of the instance (default ``gen-<x>x<y>km-s<seed>``, with ``-z<zones>`` when there
-        are zones); no control or line-break characters.
+        are zones), under the rule for names (:func:`~uavplan.model.accepted_input.name_issue`).
     zones
         Number of no-fly zones (default 0).
     zone_radius

@@ -59,8 +59,10 @@ class Instance:
     params
         The error model's :class:`Parameters`.
     name
-        A name for reports: a string without control or line-break characters, so that the
-        own format writes it on one line and reads it back.
+        A name for reports, under the rule for names
+        (:func:`~uavplan.model.accepted_input.name_issue`: no control, format or line-break
+        character), so that the own format writes it on one line and reads it back, and a
+        report shows it as written.
     zones
         No-fly zones (:mod:`uavplan.model.zones`): :class:`~uavplan.model.zones.Sphere`,
         :class:`~uavplan.model.zones.Cylinder` and :class:`~uavplan.model.zones.Box` objects,

@@ -2,11 +2,11 @@
 
 A header block of ``# key = value`` lines (each a line of TOML) carries ``name`` and every
 field of :class:`~uavplan.model.parameters.Parameters`, each at most once; lines starting with
-``#`` without an ``=`` are comments. The name is a TOML string without control or line-break
-characters (:func:`~uavplan.model.accepted_input.name_issue`), so every name an instance can
-have is written and read back as itself. Then the header ``id,x,y,z,kind,unreliable`` and one
-point a row, with ``kind`` one of ``start, end, vertical, horizontal`` and ``unreliable`` ``0``
-or ``1``.
+``#`` without an ``=`` are comments. The name is a TOML string under the rule for names (no
+control, format or line-break character: :func:`~uavplan.model.accepted_input.name_issue`),
+so every name an instance can have is written and read back as itself. Then the header
+``id,x,y,z,kind,unreliable`` and one point a row, with ``kind`` one of ``start, end, vertical,
+horizontal`` and ``unreliable`` ``0`` or ``1``.
 Coordinates are in metres, written with the shortest representation that reads back to the
 same double (``repr``).
 

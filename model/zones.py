@@ -40,6 +40,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .accepted_input import name_issue
+
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
 
@@ -87,9 +89,11 @@ def _end(name: str, value: object, infinite: float) -> float:
 
 
 def _name(value: object) -> str:
-    if not isinstance(value, str) or any(not c.isprintable() for c in value):
-        raise ValueError(f"field 'name': expected printable text, got {value!r}")
-    return value
+    """A zone's name, under the one rule for names (:func:`~.accepted_input.name_issue`)."""
+    issue = name_issue(value)
+    if issue is not None:
+        raise ValueError(f"field 'name': {issue}")
+    return str(value)
 
 
 @dataclass(frozen=True)

@@ -3,8 +3,10 @@ ids, coordinates, sizes and names."""
 
 import math
 
+import pandas as pd
 import pytest
 
+from uavplan.model import Instance, InstanceError, ParameterError, load
 from uavplan.model.accepted_input import (
     DELTA_RANGE,
     LIMIT_RANGE,
@@ -19,8 +21,13 @@ from uavplan.model.accepted_input import (
     name_issue,
     points_issue,
 )
+from uavplan.model.generator import generate
+from uavplan.model.own_format import own_text
+from uavplan.model.zones import Box, Cylinder, Sphere, zone_from_dict, zone_to_dict
 from uavplan.solvers.backends.cpsat import ERROR_SCALE
 from uavplan.solvers.tolerance import ABSOLUTE
+
+from helpers import E, S, V, make_instance
 
 LONGEST_LEG = 2 * math.sqrt(3) * MAX_COORDINATE
 """The longest leg between two accepted points (m)."""
@@ -67,24 +74,42 @@ def test_coordinate_and_points_issues():
     )
 
 
+REFUSED = "must not contain control, format, line-break or unassigned characters"
+
+
 @pytest.mark.parametrize(
     ("name", "issue"),
     [
         ("dataset1", None),
         ("", None),
         ('A点 "b" \\ c', None),
-        ("\ufeffzero width\u200d", None),
-        ("a\nb", "must not contain control or line-break characters, got '\\n' at 1"),
-        ("tab\t", "must not contain control or line-break characters, got '\\t' at 3"),
-        ("\x85", "must not contain control or line-break characters, got '\\x85' at 0"),
-        ("x\u2028", "must not contain control or line-break characters, got '\\u2028' at 1"),
-        ("\ud800", "must not contain control or line-break characters, got '\\ud800' at 0"),
+        ("no\xa0break\u3000spaces", None),
+        ("<a href='x'>&amp;</a>", None),  # markup is text: the report escapes it
+        ("a\nb", f"{REFUSED}, got '\\n' at 1"),
+        ("tab\t", f"{REFUSED}, got '\\t' at 3"),
+        ("\x85", f"{REFUSED}, got '\\x85' at 0"),
+        ("x\u2028", f"{REFUSED}, got '\\u2028' at 1"),
+        ("\ud800", f"{REFUSED}, got '\\ud800' at 0"),
+        ("abc\u202etxt.exe", f"{REFUSED}, got '\\u202e' at 3"),
+        ("\u2066isolate\u2069", f"{REFUSED}, got '\\u2066' at 0"),
+        ("\ufeffbom", f"{REFUSED}, got '\\ufeff' at 0"),
+        ("zero\u200dwidth", f"{REFUSED}, got '\\u200d' at 4"),
+        ("private\ue000", f"{REFUSED}, got '\\ue000' at 7"),
+        ("unassigned\U000e0fff", f"{REFUSED}, got '\\U000e0fff' at 10"),
         (5, "expected a string, got 5"),
     ],
 )
 def test_name_issue(name, issue):
-    """A name is any string without control characters, line breaks or lone surrogates."""
+    """A name holds no control, format (bidirectional, zero-width), line-break, surrogate,
+    private-use or unassigned character."""
     assert name_issue(name) == issue
+
+
+def test_every_bidirectional_control_is_refused_in_a_name():
+    """Every character that reorders the text around it (Unicode's Bidi_Control) is refused."""
+    controls = [0x61C, 0x200E, 0x200F, *range(0x202A, 0x202F), *range(0x2066, 0x206A)]
+    for code in controls:
+        assert name_issue(f"a{chr(code)}b") is not None, hex(code)
 
 
 def test_every_line_break_is_refused_in_a_name():
@@ -98,4 +123,47 @@ def test_every_line_break_is_refused_in_a_name():
 def test_derived_name_replaces_the_refused_characters():
     """A file stem becomes a valid name: each refused character is a question mark."""
     assert derived_name("route\n2\x00") == "route?2?"
+    assert derived_name("abc\u202etxt") == "abc?txt"
     assert name_issue(derived_name("".join(map(chr, range(0x100))))) is None
+
+
+BIDI = "report\u202egpj.exe"
+"""A name that shows as ``reportexe.jpg``: U+202E reverses the text after it."""
+
+
+def test_every_constructor_and_reader_refuses_a_name_by_the_one_rule(tmp_path):
+    """An instance's name and a zone's are judged by name_issue wherever they enter: the
+    constructors raise ValueError naming the field, the readers InstanceError naming the file,
+    the line and the field."""
+    expected = f"field 'name': {name_issue(BIDI)}"
+    points = [(S, 0, 0, 0), (V, 3, 0, 0), (E, 6, 0, 0)]
+    with pytest.raises(ValueError) as info:
+        make_instance(points, name=BIDI)
+    assert str(info.value) == expected
+    for shape in (Sphere(9, 9, 9, 1.0), Cylinder(9, 9, 1.0), Box(8, 8, 8, 9, 9, 9)):
+        record = {**zone_to_dict(shape), "name": BIDI}
+        with pytest.raises(ValueError) as info:
+            zone_from_dict(record)
+        assert str(info.value) == expected
+        with pytest.raises(ValueError) as info:
+            type(shape)(**{k: v for k, v in record.items() if k != "shape"})
+        assert str(info.value) == expected
+    text = own_text(make_instance(points, name="plain"))
+    head, _, rest = text.partition("id,")
+    path = tmp_path / "bad.csv"
+    for line in ('# name = "report\\u202Egpj.exe"', '# zone = {shape = "sphere", x = 9.0, '
+                 'y = 9.0, z = 9.0, radius = 1.0, name = "report\\u202Egpj.exe"}'):  # fmt: skip
+        bad = head.replace('# name = "plain"\n', "") + f"{line}\nid,{rest}"
+        path.write_text(bad, encoding="utf-8")
+        with pytest.raises(InstanceError) as info:
+            load(path)
+        row = 1 + bad.splitlines().index(line)
+        assert (info.value.row, info.value.field) == (row, "name")
+        assert str(info.value) == f"{path}: row {row}: field 'name': {name_issue(BIDI)}"
+    frame = pd.DataFrame({"id": [0, 1], "x": [0, 1], "y": 0, "z": 0, "kind": ["start", "end"]})
+    frame["unreliable"] = 0
+    with pytest.raises(InstanceError) as info:
+        Instance.from_frame(frame, "dataset1", name=BIDI)
+    assert info.value.field == "name"
+    with pytest.raises(ParameterError, match="name"):
+        generate(10, name=BIDI)

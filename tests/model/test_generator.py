@@ -131,7 +131,7 @@ def test_a_known_draw_is_stable():
         (
             dict(name="two\nlines"),
             "name",
-            "must not contain control or line-break characters, got '\\n' at 3",
+            "must not contain control, format, line-break or unassigned characters, got '\\n' at 3",
         ),
     ],
 )

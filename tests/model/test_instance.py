@@ -75,7 +75,7 @@ def test_the_arrays_are_copied_and_typed():
             dict(coords=np.array([[0, 0, 0], [5, 0, -1e200], [9, 0, 0]])),
             r"row 1: field 'coords': coordinate -1e\+200 is outside the accepted coordinates",
         ),
-        (dict(name="two\nlines"), r"field 'name': must not contain control or line-break"),
+        (dict(name="two\nlines"), r"field 'name': must not contain control, format, line-break"),
         (dict(name=None), "field 'name': expected a string, got None"),
     ],
 )

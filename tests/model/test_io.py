@@ -153,7 +153,8 @@ BAD = {
     "own-name-newline": (
         OWN_HEADER.replace('"t"', '"t\\nu"') + OWN_ROWS,
         {"params": None},
-        "row 1: field 'name': must not contain control or line-break characters",
+        "row 1: field 'name': must not contain control, format, line-break or unassigned "
+        "characters",
     ),
     "own-kind": (
         OWN_HEADER + OWN_ROWS.replace("vertical", "diagonal"),
@@ -242,8 +243,8 @@ def test_a_file_of_more_points_than_the_maximum_is_refused(tmp_path, monkeypatch
 
 
 def test_unusual_names_round_trip_through_a_file(tmp_path):
-    """Quotes, backslashes, non-ASCII text and a BOM in a name are written and read back."""
-    name = "\ufeffA点 \"b\" \\ c 'd' #e = f"
+    """Quotes, backslashes, non-ASCII text and spaces in a name are written and read back."""
+    name = "\u3000A点\xa0 \"b\" \\ c 'd' #e = f"
     inst = load("dataset2", theta=19.5)
     inst = type(inst)(inst.ids, inst.coords, inst.kinds, inst.unreliable, inst.params, name)
     write_instance(inst, tmp_path / "n.csv")

@@ -91,13 +91,20 @@ def test_overrides_can_supply_a_missing_header_value():
         (
             '# name = "a \\"b\\" \\\\ c"',
             '# name = "a\\nb"',
-            "x.csv: row 2: field 'name': must not contain control or line-break characters, "
-            "got '\\n' at 1",
+            "x.csv: row 2: field 'name': must not contain control, format, line-break or "
+            "unassigned characters, got '\\n' at 1",
         ),
         (
             '# name = "a \\"b\\" \\\\ c"',
             '# name = "a\\u2028b"',
-            "x.csv: row 2: field 'name': must not contain control or line-break characters",
+            "x.csv: row 2: field 'name': must not contain control, format, line-break or "
+            "unassigned characters, got '\\u2028' at 1",
+        ),
+        (
+            '# name = "a \\"b\\" \\\\ c"',
+            '# name = "abc\\u202Etxt.exe"',
+            "x.csv: row 2: field 'name': must not contain control, format, line-break or "
+            "unassigned characters, got '\\u202e' at 3",
         ),
         ("1,5000.0,1e-05", "1,1e200,1e-05", "x.csv: row 14: field 'x': outside the accepted"),
         ("1,5000.0,1e-05", "1e30,5000.0,1e-05", "x.csv: row 14: field 'id': outside the accepted"),
@@ -128,13 +135,14 @@ def test_is_own(text, own):
 @given(st.text(max_size=30))
 @example("\u2028")
 @example("\x85")
-@example('\ufeffA点 "b" \\ c \'')
+@example('A点 "b" \\ c \'')
+@example("\u202e")
 def test_every_name_an_instance_can_have_reads_back_as_itself(name):
     """A name is either refused when the instance is built, or written and read back intact."""
     try:
         inst = make_instance([(S, 0, 0, 0), (E, 9, 0, 0)], PRM, name=name)
     except ValueError as exc:
-        assert str(exc).startswith("field 'name': must not contain control or line-break")
+        assert str(exc).startswith("field 'name': must not contain control, format")
         return
     assert parse_own(own_text(inst), "x.csv", {}).name == name
 

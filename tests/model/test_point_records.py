@@ -136,7 +136,8 @@ def test_assemble_refuses_a_name_that_cannot_be_written():
     """A name with a control character is refused under the field 'name'."""
     records = [record(1, 0, Kind.START), record(2, 1, Kind.END)]
     assert message(assemble, records, "f", PRM, "a\x07b") == (
-        "f: field 'name': must not contain control or line-break characters, got '\\x07' at 1"
+        "f: field 'name': must not contain control, format, line-break or unassigned "
+        "characters, got '\\x07' at 1"
     )
 
 

@@ -377,7 +377,8 @@ CASES: list[Case] = [
          _header('# name = "dataset2"', "# name = {a=1}")),
     Case("an instance name with a newline", ["generate", "--area-km", "10", "--name", "a\nb",
          "-o", "g.csv"], 2,
-         "uavplan: error: --name: must not contain control or line-break characters, got '\\n'"),
+         "uavplan: error: --name: must not contain control, format, line-break or unassigned "
+         "characters, got '\\n'"),
     Case("--radius 1e308", ["solve", "dataset2", "--problem", "2", "--radius", "1e308"], 2,
          "uavplan: error: --radius: the radius must be a positive number of metres at most "
          "1e+09, got 1e+308"),
