@@ -13,6 +13,11 @@
   instance's name, SHA-256 and parameters, the versions, the method, the status and the times.
   The certificate itself is embedded, as JSON, in ``<script id="certificate">``.
 
+Every name is shown as text, never as markup: the page's own HTML escapes it, the figures
+write it through :func:`~uavplan.plotting.interactive.plotly_text` (plotly.js draws a subset
+of HTML in legends, hover labels and titles), and the JSON in each ``<script>`` has every
+``<`` as ``\\u003c``, so no string in it ends the element.
+
 The figures are plotly's (:mod:`uavplan.plotting.interactive`: WebGL 3-D rotation in a static
 file). plotly.js is inlined once, and the page asks for no script, stylesheet or font from
 anywhere, so it works from a USB stick or an air-gapped machine; it is about 5 MB, nearly all
@@ -91,8 +96,14 @@ _SCRIPT = """
 
 
 def _json_island(element_id: str, text: str) -> str:
-    """A ``<script type="application/json">`` holding ``text``, safe against ``</script>``."""
-    safe = text.replace("</", "<\\/").replace("<!--", "<\\!--")
+    """A ``<script type="application/json">`` holding the JSON document ``text``, as data.
+
+    Every ``<`` is written as the JSON escape ``\\u003c``: JSON has ``<`` only inside strings,
+    where the escape reads back as the same character, and the HTML parser then meets no
+    ``</script>`` that would end the element, nor a ``<!--`` that would change how it looks
+    for the end (``<\\!--`` would not be JSON).
+    """
+    safe = text.replace("<", "\\u003c")
     return f'<script type="application/json" id="{element_id}">{safe}</script>'
 
 

@@ -4,12 +4,14 @@ point, the limits, the certificate's provenance; and the page rendered in headle
 from __future__ import annotations
 
 import base64
+import html
 import json
 import re
 from html.parser import HTMLParser
 from pathlib import Path
 
 import browser
+import markup
 import numpy as np
 import pytest
 
@@ -159,7 +161,7 @@ def test_the_zones_are_drawn_and_listed(dataset1):
     text = uavplan.report_html(inst, uavplan.solve(inst))
     fig = islands(text)["fig-3d-data"]
     meshes = [t for t in fig["data"] if t.get("meta") == "no-fly zone"]
-    assert [(t["type"], t["name"]) for t in meshes] == [
+    assert [(t["type"], html.unescape(t["name"])) for t in meshes] == [
         ("mesh3d", "no-fly zone 0 'sphere'"),
         ("mesh3d", "no-fly zone 1"),
     ]
@@ -207,3 +209,60 @@ def test_the_browser_check_sees_errors(tmp_path):
     errors = " | ".join(browser.check_page(bad))
     for words in ("JavaScript error", "console error: boom", "network request", "never drawn"):
         assert words in errors
+
+
+class Elements(HTMLParser):
+    """Every element a page's markup makes (tag and attributes), and the text of its title
+    and first heading."""
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.tags: list[tuple[str, dict[str, str | None]]] = []
+        self.text: dict[str, str] = {}
+        self._open: str | None = None
+
+    def handle_starttag(self, tag, attrs):
+        self.tags.append((tag, dict(attrs)))
+        self._open = tag if tag in ("title", "h1") and tag not in self.text else None
+
+    def handle_endtag(self, tag):
+        self._open = None
+
+    def handle_data(self, data):
+        if self._open:
+            self.text[self._open] = self.text.get(self._open, "") + data
+
+
+@pytest.fixture(scope="module")
+def hostile_page(dataset1, tmp_path_factory):
+    """A report of data set 1 named, and with zones named, with links, scripts, images,
+    template fields and a ``</script>``: the page, the instance and its title."""
+    inst = markup.hostile(dataset1)
+    result = uavplan.solve(inst)
+    path = uavplan.report(inst, result, tmp_path_factory.mktemp("hostile") / "report.html")
+    title = f"{inst.name}: Problem {result.problem}, {result.objective} ({result.method})"
+    return path, inst, title
+
+
+def test_names_are_text_in_the_markup(hostile_page):
+    """The page's markup makes no element from a name: no link, image or extra script; the
+    title and heading read as the name; every JSON island parses back, the certificate with
+    the name as it is, and no figure string holds markup but plotly's <extra>."""
+    path, inst, title = hostile_page
+    text = path.read_text(encoding="utf-8")
+    found = Elements()
+    found.feed(text)
+    tags = [tag for tag, _ in found.tags]
+    assert "a" not in tags and "img" not in tags
+    assert tags.count("script") == 6  # plotly.js, three figures, the certificate, the page's
+    assert not [a for _, attrs in found.tags for a in attrs if a.startswith("on")]
+    assert found.text == {"title": title, "h1": title}
+    embedded = islands(text)
+    assert embedded["certificate"]["instance"]["name"] == markup.NAME
+    assert [z["name"] for z in embedded["certificate"]["instance"]["zones"]] == [
+        z.name for z in markup.ZONES
+    ]
+    for key in ("fig-front-data", "fig-3d-data", "fig-sawtooth-data"):
+        for where, value in markup.strings(embedded[key]):
+            if ".template." not in where:
+                assert not re.search("[<>]", re.sub("</?extra>", "", value)), (key, where)

@@ -9,11 +9,19 @@ axes are a fixed projection once saved, which is what the PNG/SVG/PDF figures of
 
 Coordinates are drawn in km, lengths in km along the flown path, errors in the instance's
 units. Colours are the package's (:mod:`.style`).
+
+Every string a figure shows is text, never markup. plotly.js draws a subset of HTML in legend
+entries, hover labels, titles, axis titles, dropdown labels and annotations (``<a href>``,
+``<b>``, ``<br>``, ``<span style>``, ...) and fills ``%{...}`` in hover templates, so a zone
+named ``<a href="...">x</a>`` would be a link in the legend. Each builder passes every string
+it writes (the instance's and zones' names, the labels and titles it is given) through
+:func:`plotly_text`, which writes plotly's markup characters as character references that
+plotly shows as the characters themselves; the only markup left is the builders' own
+``<extra>`` in hover templates.
 """
 
 from __future__ import annotations
 
-import html
 from collections.abc import Sequence
 from typing import Any
 
@@ -47,9 +55,26 @@ def colour_of(index: int) -> str:
     return EXACT if index == 0 else SERIES[(index - 1) % len(SERIES)]
 
 
+_MARKUP = str.maketrans({c: f"&#{ord(c)};" for c in "&<>\"'%{}"})
+"""plotly's markup characters, each as its decimal character reference: plotly.js decodes
+every numeric reference but knows only a few named ones (``&quot;`` would show as written)."""
+
+
+def plotly_text(text: object) -> str:
+    """``text`` as a string plotly.js shows as written: never as markup, nor as a template.
+
+    ``&``, ``<``, ``>``, the quotes, ``%``, ``{`` and ``}`` become decimal character
+    references (``&#60;`` ...), which plotly.js decodes for display after it has read its
+    tags and filled its ``%{...}`` fields: a legend entry, hover label, title or dropdown label
+    holding ``<a href="...">x</a>`` shows those characters and links nowhere. Every name,
+    label and title the figures of this module write passes through here, once.
+    """
+    return str(text).translate(_MARKUP)
+
+
 def _layout(fig: go.Figure, title: str, **more: Any) -> go.Figure:
     fig.update_layout(
-        title=title,
+        title=plotly_text(title),
         template="plotly_white",
         font={"family": FONT, "size": 12},
         margin={"l": 10, "r": 10, "t": 50, "b": 10},
@@ -108,7 +133,7 @@ def trajectories_3d(
         fig.add_trace(trace)
     _points_3d(fig, instance, unreliable)
     for i, report in enumerate(reports):
-        label = labels[i] if labels is not None else path_label(report)
+        label = plotly_text(labels[i] if labels is not None else path_label(report))
         pts = flown_polyline(instance, report) / 1000.0
         fig.add_trace(go.Scatter3d(
             x=pts[:, 0], y=pts[:, 1], z=pts[:, 2], mode="lines", name=label, meta=PATH_META,
@@ -140,20 +165,15 @@ def zone_traces(instance: Instance, zones: Sequence[Zone]) -> list[go.Mesh3d]:
     for k, zone in enumerate(zones):
         vertices, tris = zone_mesh(zone, heights, segments)
         x, y, z = (vertices / 1000.0).T
-        name = zone_label(k, zone)
+        name = plotly_text(zone_label(k, zone))
         traces.append(go.Mesh3d(
             x=x, y=y, z=z, i=tris[:, 0], j=tris[:, 1], k=tris[:, 2], color=ZONE_COLOUR,
             opacity=ZONE_OPACITY, flatshading=True, meta=ZONE_GID,
             name=name if each else f"no-fly zones ({len(zones)})",
-            legendgroup=name if each else "no-fly zones", showlegend=each or k == 0,
-            hovertemplate=f"{html_text(name)}: {html_text(zone.describe())}<extra></extra>",
+            legendgroup=f"zone {k}" if each else "no-fly zones", showlegend=each or k == 0,
+            hovertemplate=f"{name}: {plotly_text(zone.describe())}<extra></extra>",
         ))  # fmt: skip
     return traces
-
-
-def html_text(text: str) -> str:
-    """``text`` safe in a plotly hover template: its markup characters and ``%{`` escaped."""
-    return html.escape(text).replace("%", "&#37;").replace("{", "&#123;")
 
 
 def _points_3d(fig: go.Figure, instance: Instance, unreliable: bool) -> None:
@@ -271,7 +291,8 @@ def sawtooth_figure(
         raise ValueError(f"selected: {selected} is not one of the {len(reports)} paths")
     if labels is not None and len(labels) != len(reports):
         raise ValueError(f"labels: {len(labels)} given for {len(reports)} paths")
-    labels = list(labels) if labels is not None else [path_label(r) for r in reports]
+    given = labels if labels is not None else [path_label(r) for r in reports]
+    labels = [plotly_text(label) for label in given]
     fig = go.Figure()
     owners: list[int] = []
     for i, report in enumerate(reports):
@@ -351,6 +372,7 @@ __all__ = [
     "PATH_META",
     "colour_of",
     "front_figure",
+    "plotly_text",
     "sawtooth_figure",
     "trajectories_3d",
     "zone_traces",

@@ -1,16 +1,29 @@
-"""Tests of the interactive (plotly) figures: one trace per path, the limits, the hooks."""
+"""Tests of the interactive (plotly) figures: one trace per path, the limits, the hooks, and
+every name shown as text."""
 
+import html
+import inspect
+import json
+import re
+
+import markup
 import numpy as np
+import plotly.graph_objects as go
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 import uavplan
+from uavplan.plotting import interactive
 from uavplan.plotting.interactive import (
     LIMITS,
     PATH_META,
     front_figure,
+    plotly_text,
     sawtooth_figure,
     trajectories_3d,
 )
+from uavplan.plotting.zones import zone_label
 
 
 def test_one_line_per_path_and_the_points_by_kind(dataset1, drawn):
@@ -31,7 +44,7 @@ def test_zones_are_drawn_when_given(dataset1, drawn):
     box = uavplan.Box(0, 0, 0, 1e4, 1e4, 2e3, name="test")
     fig = trajectories_3d(dataset1, [drawn["front"][0].report], zones=[box])
     (zone,) = [t for t in fig.data if t.meta == "no-fly zone"]
-    assert zone.type == "mesh3d" and zone.name == "no-fly zone 0 'test'"
+    assert zone.type == "mesh3d" and html.unescape(zone.name) == "no-fly zone 0 'test'"
     assert (len(zone.x), len(zone.i)) == (8, 12)
     assert not [t for t in trajectories_3d(dataset1).data if t.meta == "no-fly zone"]
 
@@ -65,3 +78,68 @@ def test_the_front_is_its_points(drawn):
     (points,) = [t for t in fig.data if t.meta == PATH_META]
     assert list(points.x) == [p.corrections for p in drawn["front"]]
     np.testing.assert_allclose(points.y, [p.length / 1000 for p in drawn["front"]])
+
+
+OWN_MARKUP = re.compile(r"</?extra>")
+"""The only markup the figures write themselves: the secondary box of a hover template."""
+
+
+def builders(inst, drawn):
+    """Every figure builder of the module, each called with names and labels that are markup
+    (on Problem 1, 2 and 3 paths); a builder added to the module and not here fails."""
+    labels = [markup.PAYLOADS[i % len(markup.PAYLOADS)] for i in range(len(drawn["front"]))]
+    reports = [p.report for p in drawn["front"]]
+    tradeoff = [p.report for p in drawn["tradeoff"]]
+    calls = {
+        "trajectories_3d": [
+            trajectories_3d(inst, reports),
+            trajectories_3d(inst, reports, labels=labels, title=markup.NAME),
+            trajectories_3d(inst, [p.report for p in drawn["turning"]]),
+            trajectories_3d(inst, tradeoff, unreliable=True),
+        ],
+        "front_figure": [front_figure(drawn["front"], title=markup.NAME)],
+        "sawtooth_figure": [
+            sawtooth_figure(reports, inst.params, labels=labels, title=markup.NAME),
+            sawtooth_figure(tradeoff, inst.params),
+        ],
+    }
+    made = {
+        name
+        for name, f in inspect.getmembers(interactive, inspect.isfunction)
+        if f.__module__ == interactive.__name__
+        and not name.startswith("_")
+        and inspect.signature(f).return_annotation in (go.Figure, "go.Figure")
+    }
+    assert made == set(calls)
+    return [(name, fig) for name, figs in calls.items() for fig in figs]
+
+
+def test_no_figure_holds_markup_from_its_input(dataset1, drawn):
+    """In the JSON of every figure the module builds, with an instance, zones, labels and
+    titles named with links, scripts, images and template fields, no string holds a < or >
+    but the builders' own <extra>, nor a template field from the input; each zone's legend
+    entry and the title read back, as plotly decodes them, as the names given."""
+    inst = markup.hostile(dataset1)
+    for builder, fig in builders(inst, drawn):
+        doc = json.loads(fig.to_json())
+        for where, text in markup.strings(doc):
+            if ".template." in where:
+                continue  # plotly's own theme
+            bare = OWN_MARKUP.sub("", text)
+            assert "<" not in bare and ">" not in bare, (builder, where, text)
+            assert not [p for p in markup.PAYLOADS if p in text], (builder, where, text)
+        if builder == "trajectories_3d":
+            zones = [t for t in doc["data"] if t.get("meta") == "no-fly zone"]
+            names = [html.unescape(t["name"]) for t in zones]
+            assert names == [zone_label(k, z) for k, z in enumerate(inst.zones)]
+        title = html.unescape(doc["layout"]["title"]["text"])
+        assert title in (markup.NAME, "Pareto front", "error along the flown path"), title
+
+
+@given(st.text())
+def test_plotly_text_reads_back_and_holds_no_markup(text):
+    """plotly_text leaves no markup character but in character references, which decode to
+    the text given."""
+    shown = plotly_text(text)
+    assert not set(re.sub(r"&#\d+;", "", shown)) & set("&<>\"'%{}")
+    assert html.unescape(shown) == text
