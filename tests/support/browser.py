@@ -18,7 +18,8 @@ import argparse
 import os
 import shutil
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -126,10 +127,9 @@ def check_page(
 ) -> list[str]:
     """Open ``path`` in headless Chromium and return every error found (empty: clean).
 
-    An error is an uncaught JavaScript exception, a console message of type ``error``, a
-    request for anything but a ``file:`` or ``data:`` URL (the page must work offline; such
-    requests are blocked), a failed request, or a plotly figure not drawn (its div has no
-    ``.main-svg`` or canvas of non-zero size; a 3-D scene without a WebGL canvas).
+    An error is one of :func:`opened`'s (an uncaught JavaScript exception, a console error,
+    a dialog, a request off the machine, a failed request), or a plotly figure not drawn (its
+    div has no ``.main-svg`` or canvas of non-zero size; a 3-D scene without a WebGL canvas).
 
     Parameters
     ----------
@@ -147,6 +147,35 @@ def check_page(
     RuntimeError
         If no browser can be driven (:func:`missing` says why).
     """
+    with opened(path, width=width, height=height) as (page, errors):
+        found = page.evaluate(_FIGURES)
+        errors += found["problems"]
+        if screenshot is not None:
+            shot = Path(screenshot)
+            shot.parent.mkdir(parents=True, exist_ok=True)
+            page.screenshot(path=str(shot), full_page=True)
+            if rotate:
+                errors += _turned(page, shot, cameras)
+    return errors
+
+
+@contextmanager
+def opened(
+    path: str | os.PathLike[str], *, width: int = 1280, height: int = 900
+) -> Iterator[tuple[Any, list[str]]]:
+    """``path`` loaded in headless Chromium, offline: Playwright's page, and the list of the
+    errors seen on it so far.
+
+    An error is an uncaught JavaScript exception, a console message of type ``error``, a
+    dialog opened (``alert``, ``confirm``, ``prompt``: dismissed), a request for anything but
+    a ``file:``, ``data:`` or ``blob:`` URL (blocked) or a failed request. The browser is
+    closed when the block ends, whatever happens in it.
+
+    Raises
+    ------
+    RuntimeError
+        If no browser can be driven (:func:`missing` says why).
+    """
     why = missing()
     if why is not None:
         raise RuntimeError(why)
@@ -154,6 +183,11 @@ def check_page(
 
     page_path = Path(path).resolve()
     errors: list[str] = []
+
+    def dialog(d: Any) -> None:
+        errors.append(f"dialog opened: {d.type} {d.message!r}")
+        d.dismiss()
+
     with sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=chromium(), headless=True, args=list(ARGS))
         try:
@@ -163,6 +197,7 @@ def check_page(
                 "console",
                 lambda m: errors.append(f"console error: {m.text}") if m.type == "error" else None,
             )
+            page.on("dialog", dialog)
             page.on(
                 "requestfailed",
                 lambda r: (
@@ -183,17 +218,9 @@ def check_page(
             page.route("**/*", offline)
             page.goto(page_path.as_uri(), wait_until="load")
             page.wait_for_timeout(300)  # plots draw on the load event's heels
-            found = page.evaluate(_FIGURES)
-            errors += found["problems"]
-            if screenshot is not None:
-                shot = Path(screenshot)
-                shot.parent.mkdir(parents=True, exist_ok=True)
-                page.screenshot(path=str(shot), full_page=True)
-                if rotate:
-                    errors += _turned(page, shot, cameras)
+            yield page, errors
         finally:
             browser.close()
-    return errors
 
 
 def _turned(page: Any, shot: Path, cameras: Sequence[dict[str, Any]]) -> list[str]:

@@ -17,7 +17,9 @@ import pytest
 
 import uavplan
 from uavplan.model.files import OutputError
+from uavplan.plotting import interactive
 from uavplan.plotting.interactive import PATH_META
+from uavplan.plotting.zones import zone_label
 from uavplan.solvers.certificate import instance_digest
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -195,19 +197,20 @@ def test_the_report_renders_in_chromium(page):
 
 @pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
 def test_the_browser_check_sees_errors(tmp_path):
-    """check_page reports an uncaught exception, a console error, a request off the machine
-    and a figure never drawn: the clean verdict above is not vacuous."""
+    """check_page reports an uncaught exception, a console error, a dialog, a request off the
+    machine and a figure never drawn: the clean verdict above is not vacuous."""
     bad = tmp_path / "bad.html"
     bad.write_text(
         "<!DOCTYPE html><html><body>"
         '<div class="figure" id="f" data-figure="f-data"></div>'
         '<script src="https://example.invalid/x.js"></script>'
-        "<script>console.error('boom'); undefinedFunction();</script>"
+        "<script>alert('hi'); console.error('boom'); undefinedFunction();</script>"
         "</body></html>",
         encoding="utf-8",
     )
     errors = " | ".join(browser.check_page(bad))
-    for words in ("JavaScript error", "console error: boom", "network request", "never drawn"):
+    expected = ("JavaScript error", "console error: boom", "dialog opened: alert 'hi'")
+    for words in (*expected, "network request", "never drawn"):
         assert words in errors
 
 
@@ -266,3 +269,63 @@ def test_names_are_text_in_the_markup(hostile_page):
         for where, value in markup.strings(embedded[key]):
             if ".template." not in where:
                 assert not re.search("[<>]", re.sub("</?extra>", "", value)), (key, where)
+
+
+PROBE = """
+() => {
+  const outside = [];
+  for (const e of document.querySelectorAll("*")) {
+    for (const a of e.attributes) {
+      if (a.name !== "data-unformatted" && /example\\.invalid|owned|alert/.test(a.value))
+        outside.push(`${e.tagName} ${a.name}`);
+      if (/^on/i.test(a.name)) outside.push(`${e.tagName} ${a.name}`);
+    }
+  }
+  const legend = [...document.querySelectorAll("#fig-3d .legendtext")]
+    .filter(t => t.getBBox().width > 0).map(t => t.textContent);
+  return {
+    title: document.title,
+    h1: document.querySelector("h1").textContent,
+    named: document.querySelectorAll('a[href*="example.invalid"]').length,
+    links: document.querySelectorAll("a").length,
+    images: document.querySelectorAll("img, image, iframe, object, embed").length,
+    scripts: document.querySelectorAll("script").length,
+    outside,
+    legend,
+  };
+}
+"""
+"""What the rendered page holds: its title and heading as text, the links, images and scripts
+in it (plotly writes a legend's link as an SVG ``<a xlink:href>``, which ``a[href]`` misses),
+the attributes holding a payload's target or handler, and the legend entries drawn."""
+
+
+@pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
+def test_names_stay_text_in_chromium(hostile_page):
+    """In headless Chromium the report of an instance and zones named with markup makes no
+    link, image or script from them and opens no dialog; the title, heading and each zone's
+    legend entry show the names as written."""
+    path, inst, title = hostile_page
+    with browser.opened(path) as (page, errors):
+        page.wait_for_timeout(300)  # an image's error handler would have run by now
+        seen = page.evaluate(PROBE)
+    assert errors == []
+    assert (seen["named"], seen["links"], seen["images"], seen["scripts"]) == (0, 0, 0, 6)
+    assert seen["outside"] == []
+    assert (seen["title"], seen["h1"]) == (title, title)
+    zones = [zone_label(k, z) for k, z in enumerate(inst.zones)]
+    assert seen["legend"][: len(zones)] == zones
+
+
+@pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
+def test_the_probe_sees_a_link_made_from_a_name(dataset1, tmp_path, monkeypatch):
+    """With the figures' escaping undone, the same probe finds the zone's link in the legend:
+    the inert verdict above is not vacuous."""
+    monkeypatch.setattr(interactive, "_MARKUP", {})
+    inst = markup.hostile(dataset1)
+    path = uavplan.report(inst, uavplan.solve(inst), tmp_path / "raw.html")
+    with browser.opened(path) as (page, _):
+        seen = page.evaluate(PROBE)
+    assert seen["links"] == 1 and seen["named"] == 0  # an SVG link: xlink:href, not href
+    assert seen["outside"] == ["a xlink:href"]
+    assert seen["legend"][0] == "no-fly zone 0 'x'"
