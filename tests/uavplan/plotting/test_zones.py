@@ -8,7 +8,7 @@ import pytest
 
 import uavplan
 from uavplan import plotting
-from uavplan.plotting.interactive import trajectories_3d
+from uavplan.plotting.interactive import plotly_text, trajectories_3d
 from uavplan.plotting.zones import LEGIBLE, ZONE_GID, z_range, zone_label, zone_mesh
 
 ZONES = (
@@ -152,7 +152,9 @@ def test_the_interactive_figure_has_a_mesh_per_zone(zoned, dataset1):
     fig = trajectories_3d(inst, [old])
     meshes = [t for t in fig.data if t.meta == ZONE_GID]
     assert [t.type for t in meshes] == ["mesh3d"] * 3
-    assert [t.name for t in meshes] == [zone_label(k, z) for k, z in enumerate(inst.zones)]
+    assert [t.name for t in meshes] == [
+        plotly_text(zone_label(k, z)) for k, z in enumerate(inst.zones)
+    ]
     assert all(t.showlegend for t in meshes)
     assert "sphere at (54866, 54809, 8552) of radius 1500 m" in meshes[0].hovertemplate
     np.testing.assert_allclose(max(meshes[0].x), (54866 + 1500) / 1000)
