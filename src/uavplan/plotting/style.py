@@ -64,6 +64,9 @@ RC: Any = {
     "axes.spines.right": False,
     "savefig.dpi": DPI,
     "svg.fonttype": "none",
+    # Names are text: with mathtext on, a zone named "$x^2$" is drawn as a formula and one
+    # named "$\\frac$" stops the figure from being drawn at all (a parse error).
+    "text.parse_math": False,
 }
 
 F = TypeVar("F", bound=Callable[..., Any])

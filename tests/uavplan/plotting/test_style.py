@@ -2,6 +2,7 @@
 sets, saving is atomic and by suffix, drawing runs under the style without leaking it, and a
 figure made without pyplot can still be shown."""
 
+import io
 import re
 import struct
 import xml.etree.ElementTree as ET
@@ -9,6 +10,7 @@ import xml.etree.ElementTree as ET
 import matplotlib
 import matplotlib.image
 import matplotlib.pyplot as plt
+import matplotlib.text
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
@@ -117,6 +119,22 @@ def test_the_pixel_size_follows_the_dpi(tmp_path):
         round(2 * w_in * DPI),
         round(2 * h_in * DPI),
     )
+
+
+@pytest.mark.parametrize("name", [r"$\frac$", "$x^2$ costs $5"])
+def test_names_are_drawn_as_text_never_as_mathtext(dataset1, drawn, name):
+    """A dollar sign in an instance's, a zone's or a label's name is drawn as written in
+    every figure: no text is parsed as mathtext (a bad formula would stop the drawing)."""
+    zone = uavplan.Sphere(54866, 54809, 8552, 1500, name=name)
+    inst = uavplan.Instance(
+        dataset1.ids, dataset1.coords, dataset1.kinds, dataset1.unreliable, dataset1.params, name
+    ).with_zones([zone])
+    for kind, fig in figures(inst, drawn).items():
+        fig.savefig(io.BytesIO(), format="png")
+        named = [t for t in fig.findobj(matplotlib.text.Text) if "$" in t.get_text()]
+        assert not [t.get_text() for t in named if t.get_parse_math()], kind
+    shown = {t.get_text() for t in figures(inst, drawn)["trajectory"].findobj(matplotlib.text.Text)}
+    assert name in shown and f"0 {name}" in shown
 
 
 def test_drawing_runs_under_the_style_and_leaves_rcparams_alone():
