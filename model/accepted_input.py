@@ -118,6 +118,18 @@ def name_issue(name: object) -> str | None:
     return None
 
 
+def visible(text: str) -> str:
+    """``text`` with every character the rule for names refuses written as its escape
+    (``\\u202e``, ``\\n``): for showing a string no rule has judged, a path as given, so
+    that it cannot reverse or break the text around it."""
+    return "".join(
+        c.encode("unicode_escape").decode("ascii")
+        if unicodedata.category(c) in _REFUSED_CATEGORIES
+        else c
+        for c in text
+    )
+
+
 def derived_name(text: str) -> str:
     """A name made from ``text`` (a file's stem): every refused character becomes ``?``."""
     return "".join("?" if unicodedata.category(c) in _REFUSED_CATEGORIES else c for c in text)

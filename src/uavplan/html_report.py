@@ -13,7 +13,8 @@
   instance's name, SHA-256 and parameters, the versions, the method, the status and the times.
   The certificate itself is embedded, as JSON, in ``<script id="certificate">``.
 
-Every name is shown as text, never as markup: the page's own HTML escapes it, the figures
+Every name is shown as text, never as markup: the page's own HTML escapes it (and shows any
+character the rule for names refuses, in a path as given say, as its escape), the figures
 write it through :func:`~uavplan.plotting.interactive.plotly_text` (plotly.js draws a subset
 of HTML in legends, hover labels and titles), and the JSON in each ``<script>`` has every
 ``<`` as ``\\u003c``, so no string in it ends the element.
@@ -34,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from .model import Instance
+from .model.accepted_input import visible
 from .model.files import atomic_path, check_target
 from .solvers import Result
 from .solvers.certificate import certificate_of, instance_digest, now
@@ -93,6 +95,12 @@ _SCRIPT = """
   window.uavplanReport = {show: show};
 })();
 """
+
+
+def _text(value: str) -> str:
+    """``value`` as text of the page: its markup escaped, and any character the rule for
+    names refuses (a bidirectional control in a path as given) shown as its escape."""
+    return html.escape(visible(value))
 
 
 def _json_island(element_id: str, text: str) -> str:
@@ -170,12 +178,12 @@ def report_html(
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
-        f"<title>{html.escape(title)}</title>",
+        f"<title>{_text(title)}</title>",
         f"<style>{_STYLE}</style>",
         f'<script type="text/javascript">{plotly.offline.get_plotlyjs()}</script>',
         "</head><body>",
-        f"<h1>{html.escape(title)}</h1>",
-        f'<p class="lead">{html.escape(_lead(result))}</p>',
+        f"<h1>{_text(title)}</h1>",
+        f'<p class="lead">{_text(_lead(result))}</p>',
     ]
     if result.front:
         parts += _figure_blocks(figures, labels, _zone_table(instance))
@@ -206,8 +214,8 @@ def _zone_table(instance: Instance) -> list[str]:
     from .plotting.zones import zone_label
 
     rows = "".join(
-        f'<tr><td>{k}</td><td class="text">{html.escape(zone_label(k, zone))}</td>'
-        f'<td class="text">{html.escape(zone.describe())}</td></tr>'
+        f'<tr><td>{k}</td><td class="text">{_text(zone_label(k, zone))}</td>'
+        f'<td class="text">{_text(zone.describe())}</td></tr>'
         for k, zone in enumerate(instance.zones)
     )
     head = '<tr><th>zone</th><th class="text">name</th><th class="text">shape</th></tr>'
@@ -222,7 +230,7 @@ def _figure_blocks(figures: dict[str, Any], labels: list[str], zones: list[str])
         return f'<div class="figure" id="{element_id}" data-figure="{element_id}-data"></div>'
 
     options = "".join(
-        f'<option value="{i}">{html.escape(label)}</option>' for i, label in enumerate(labels)
+        f'<option value="{i}">{_text(label)}</option>' for i, label in enumerate(labels)
     )
     return [
         "<h2>The front</h2>",
@@ -250,9 +258,9 @@ def _leg_tables(reports: list[Any]) -> list[str]:
 
 
 def _row(name: str, value: Any, code: bool = False) -> str:
-    text = html.escape("—" if value is None else str(value))
+    text = _text("—" if value is None else str(value))
     cell = f"<code>{text}</code>" if code else text
-    return f"<tr><th>{html.escape(name)}</th><td>{cell}</td></tr>"
+    return f"<tr><th>{_text(name)}</th><td>{cell}</td></tr>"
 
 
 def _provenance(doc: dict[str, Any], rebuilt: bool) -> list[str]:

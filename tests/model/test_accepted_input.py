@@ -20,6 +20,7 @@ from uavplan.model.accepted_input import (
     id_issue,
     name_issue,
     points_issue,
+    visible,
 )
 from uavplan.model.generator import generate
 from uavplan.model.own_format import own_text
@@ -118,6 +119,14 @@ def test_every_line_break_is_refused_in_a_name():
         char = chr(code)
         if len(f"a{char}b".splitlines()) > 1:
             assert name_issue(char) is not None, hex(code)
+
+
+def test_visible_writes_each_refused_character_as_its_escape():
+    """A string no rule judged is shown with each refused character as its escape, the rest
+    as it is; the result is an accepted name."""
+    assert visible("dir/a\u202egpj.csv\n") == "dir/a\\u202egpj.csv\\n"
+    assert visible('A点 "b" \\ <c>') == 'A点 "b" \\ <c>'
+    assert name_issue(visible("".join(map(chr, range(0x3000))))) is None
 
 
 def test_derived_name_replaces_the_refused_characters():

@@ -271,6 +271,18 @@ def test_names_are_text_in_the_markup(hostile_page):
                 assert not re.search("[<>]", re.sub("</?extra>", "", value)), (key, where)
 
 
+def test_a_source_path_is_shown_without_its_controls(dataset1, tmp_path):
+    """A path as given, which no rule for names judged, is shown with a bidirectional control
+    as its escape: the page holds no such character, the certificate in it keeps the path."""
+    source = "data/report\u202egpj.csv"
+    result = uavplan.solve(dataset1, certificate=tmp_path / "c.json", source=source)
+    document = uavplan.read_certificate(tmp_path / "c.json")
+    text = uavplan.report_html(dataset1, result, document)
+    assert "\u202e" not in text
+    assert "<th>source</th><td>data/report\\u202egpj.csv</td>" in text
+    assert islands(text)["certificate"]["instance"]["source"] == source
+
+
 PROBE = """
 () => {
   const outside = [];
