@@ -170,7 +170,7 @@ def zone_traces(instance: Instance, zones: Sequence[Zone]) -> list[go.Mesh3d]:
             x=x, y=y, z=z, i=tris[:, 0], j=tris[:, 1], k=tris[:, 2], color=ZONE_COLOUR,
             opacity=ZONE_OPACITY, flatshading=True, meta=ZONE_GID,
             name=name if each else f"no-fly zones ({len(zones)})",
-            legendgroup=f"zone {k}" if each else "no-fly zones", showlegend=each or k == 0,
+            legendgroup=f"zone-{k}" if each else "no-fly zones", showlegend=each or k == 0,
             hovertemplate=f"{name}: {plotly_text(zone.describe())}<extra></extra>",
         ))  # fmt: skip
     return traces
