@@ -5,6 +5,8 @@ import math
 
 import pandas as pd
 import pytest
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
 
 from uavplan.model import Instance, InstanceError, ParameterError, load
 from uavplan.model.accepted_input import (
@@ -23,7 +25,7 @@ from uavplan.model.accepted_input import (
     visible,
 )
 from uavplan.model.generator import generate
-from uavplan.model.own_format import own_text
+from uavplan.model.own_format import own_text, parse_own
 from uavplan.model.zones import Box, Cylinder, Sphere, zone_from_dict, zone_to_dict
 from uavplan.solvers.backends.cpsat import ERROR_SCALE
 from uavplan.solvers.tolerance import ABSOLUTE
@@ -176,3 +178,21 @@ def test_every_constructor_and_reader_refuses_a_name_by_the_one_rule(tmp_path):
     assert info.value.field == "name"
     with pytest.raises(ParameterError, match="name"):
         generate(10, name=BIDI)
+
+
+@settings(max_examples=300, deadline=None, derandomize=True)
+@given(st.text(max_size=30))
+@example("no\xa0break")
+@example("\u202e")
+@example('q"uote \\ #x = {y}')
+def test_every_name_a_zone_can_have_reads_back_as_itself(name):
+    """A zone's name is refused by the one rule, or written in the own format and read back
+    intact."""
+    try:
+        zone = Sphere(9, 9, 9, 1.0, name=name)
+    except ValueError as exc:
+        assert str(exc) == f"field 'name': {name_issue(name)}"
+        return
+    assert name_issue(name) is None
+    inst = make_instance([(S, 0, 0, 0), (V, 3, 0, 0), (E, 6, 0, 0)]).with_zones([zone])
+    assert parse_own(own_text(inst), "x.csv", {}).zones[0].name == name
