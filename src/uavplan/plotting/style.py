@@ -64,10 +64,14 @@ RC: Any = {
     "axes.spines.right": False,
     "savefig.dpi": DPI,
     "svg.fonttype": "none",
-    # Names are text: with mathtext on, a zone named "$x^2$" is drawn as a formula and one
-    # named "$\\frac$" stops the figure from being drawn at all (a parse error).
-    "text.parse_math": False,
 }
+
+AS_WRITTEN: Any = {"text.parse_math": False}
+"""What drawing adds to :data:`RC`: mathtext off, so every text a drawing function makes (a
+name, a label, a title) is drawn as written. With it on, a zone named ``$x^2$`` would be drawn
+as a formula, and one named ``$\\frac$`` would stop the drawing (a parse error). Saving does
+not set it: tick labels, made as the figure is drawn, keep matplotlib's own mathtext (a log
+axis's powers of ten)."""
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -93,11 +97,12 @@ class ShowableFigure(Figure):
 
 
 def styled(func: F) -> F:
-    """Run a drawing function under the package's rc settings."""
+    """Run a drawing function under the package's rc settings, mathtext off
+    (:data:`AS_WRITTEN`)."""
 
     @functools.wraps(func)
     def wrapper(*args: Any, **kwargs: Any) -> Any:
-        with matplotlib.rc_context(RC):
+        with matplotlib.rc_context({**RC, **AS_WRITTEN}):
             return func(*args, **kwargs)
 
     return wrapper  # type: ignore[return-value]
@@ -110,6 +115,7 @@ def new_axes(size: str, ax: Axes | None, projection: str | None = None) -> tuple
         fig = ax.figure
         root = fig.figure if isinstance(fig, SubFigure) else fig
         assert isinstance(root, Figure)
+        ax.title.set_parse_math(False)  # made with the caller's axes, before AS_WRITTEN
         if projection is None:
             # Axes made outside the style (a caller's panel grid) get its look here.
             ax.grid(True, alpha=RC["grid.alpha"])

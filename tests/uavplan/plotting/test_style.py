@@ -135,6 +135,21 @@ def test_names_are_drawn_as_text_never_as_mathtext(dataset1, drawn, name):
         assert not [t.get_text() for t in named if t.get_parse_math()], kind
     shown = {t.get_text() for t in figures(inst, drawn)["trajectory"].findobj(matplotlib.text.Text)}
     assert name in shown and f"0 {name}" in shown
+    panel = Figure().add_subplot(1, 1, 1)  # a caller's axes, made outside the style
+    plotting.plan_view(inst, [p.report for p in drawn["front"]], ax=panel)
+    assert panel.title.get_text() == f"{name}, from above" and not panel.title.get_parse_math()
+    panel.figure.savefig(io.BytesIO(), format="png")
+
+
+def test_tick_labels_keep_their_mathtext_when_saved(tmp_path):
+    """Mathtext is off only while drawing: a log axis saved through save still writes its
+    powers of ten as formulas, not as the text of the formula."""
+    fig = Figure()
+    fig.add_subplot(1, 1, 1).loglog([1, 10, 1000], [1, 100, 1e4])
+    plotting.save(fig, tmp_path / "log.svg")
+    svg = (tmp_path / "log.svg").read_text(encoding="utf-8")
+    drawn = re.sub(r"<!--.*?-->", "", svg, flags=re.S)  # each text's source, as a comment
+    assert "mathdefault" in svg and "mathdefault" not in drawn
 
 
 def test_drawing_runs_under_the_style_and_leaves_rcparams_alone():
