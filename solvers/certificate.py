@@ -42,6 +42,7 @@ from ..model.files import atomic_path
 from ..model.own_format import own_text
 from ..model.strict_json import finite
 from ..model.zones import as_zones, zone_to_dict
+from .certificate_fields import NOT_RECORDED, overflow, registry_error
 from .result import Result
 from .task import Task
 
@@ -49,9 +50,6 @@ FORMAT = "uavplan-certificate"
 FORMAT_VERSION = 1
 SCHEMA_PATH = Path(__file__).with_name("certificate.schema.json")
 """The JSON Schema (draft 2020-12) every certificate is valid under."""
-
-_NOT_RECORDED = ("progress", "on_generation")
-"""Options that are callables: how a run reports, not what it solves."""
 
 
 class CertificateError(ValueError):
@@ -112,7 +110,7 @@ def certificate_of(
     """
     from uavplan.versions import installed_versions  # the public face lists the solvers
 
-    options = {k: _plain(v) for k, v in task.options.items() if k not in _NOT_RECORDED}
+    options = {k: _plain(v) for k, v in task.options.items() if k not in NOT_RECORDED}
     document: dict[str, Any] = {
         "format": FORMAT,
         "format_version": FORMAT_VERSION,
@@ -147,12 +145,12 @@ def write_certificate(document: Mapping[str, Any], path: str | os.PathLike[str])
 
 
 def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """The certificate in ``path``, validated against the schema.
+    """The certificate in ``path``, every field validated (:func:`check_document`).
 
     Raises
     ------
     CertificateError
-        If the file cannot be read, is not strict JSON, or breaks the schema (the message
+        If the file cannot be read, is not strict JSON, or a field is refused (the message
         names the field).
     """
     label = os.fspath(path)
@@ -165,9 +163,30 @@ def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
         document = json.loads(text, parse_constant=_no_constant)
     except ValueError as exc:
         raise CertificateError(f"{label}: not a JSON document ({exc})") from None
-    validate(document, label)
-    _zones_valid(document, label)
+    check_document(document, label)
     return document  # type: ignore[no-any-return]
+
+
+def check_document(document: object, label: str) -> None:
+    """Refuse a document that is no certificate, naming the first field refused: a number no
+    double holds, then the schema, then what the schema cannot say (the problem's methods,
+    each method's objectives and options, the fractions, the settings: :mod:`.certificate_fields`)
+    and the zones.
+
+    Raises
+    ------
+    CertificateError
+        ``"<label>: field <path>: <why>"``.
+    """
+    why = overflow(document)
+    if why is not None:
+        raise CertificateError(f"{label}: {why}")
+    validate(document, label)
+    assert isinstance(document, dict)
+    why = registry_error(document)
+    if why is not None:
+        raise CertificateError(f"{label}: {why}")
+    _zones_valid(document, label)
 
 
 def _zones_valid(document: dict[str, Any], label: str) -> None:
@@ -267,6 +286,7 @@ __all__ = [
     "SCHEMA_PATH",
     "CertificateError",
     "certificate_of",
+    "check_document",
     "file_digest",
     "instance_digest",
     "now",

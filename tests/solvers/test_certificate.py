@@ -1,8 +1,10 @@
 """Tests of certificates: what they hold, the schema, the digests, and writing them from solve."""
 
+import copy
 import hashlib
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -161,3 +163,123 @@ def test_turning_from_dict_keeps_a_recorded_heading_bit_for_bit():
     assert back == t and back.heading == t.heading
     with pytest.raises(OptionError, match="unit vector"):
         Turning.from_dict({"radius": 200.0, "heading_at_a": [2.0, 0.0, 0.0], "model": "paper"})
+
+
+def test_the_schemas_names_are_the_registrys():
+    """Every enum of the schema lists the registry's names (methods, objectives, backends,
+    formulations, statuses, provers, turning models) and its options are the registry's, so
+    that neither can change without the other."""
+    from tampered import enums, schema
+
+    from uavplan.solvers.certificate_fields import schema_enums
+
+    ours, expected = enums(), schema_enums()
+    options = expected.pop("solve.options")
+    for field, values in expected.items():
+        assert ours[field] == values, field
+    assert ours["front[].status"] == ours["status"]
+    listed = schema()["properties"]["solve"]["properties"]["options"]["properties"]
+    assert set(listed) == set(options)
+
+
+@pytest.fixture(scope="module")
+def documents(tmp_path_factory):
+    """Certificates of Problems 1 (with a no-fly zone), 2 and 3 on a small instance."""
+    from uavplan.model import Reliability
+    from uavplan.model.zones import Sphere
+
+    folder = tmp_path_factory.mktemp("docs")
+    inst, rel = case("tight", 3)
+    zoned = inst.with_zones([Sphere(1e6, 1e6, 1e6, 10.0, name="far")])
+    out = {}
+    for problem, options in (
+        (1, {"instance": zoned}),
+        (2, {"turning": Turning(heading=(1.0, 0.0, 0.0))}),
+        (3, {"reliability": Reliability(0.8, 8.0), "objective": "tradeoff"}),
+    ):
+        options.setdefault("instance", inst)
+        path = folder / f"p{problem}.json"
+        uavplan.solve(options.pop("instance"), problem=problem, certificate=path, **options)
+        out[problem] = read_certificate(path)
+    return out
+
+
+@pytest.mark.parametrize("problem", [1, 2, 3])
+def test_every_enum_and_every_closed_object_refuses_what_it_does_not_list(documents, problem):
+    """At every nesting level of each problem's certificate, an enum field set to an unknown
+    name and an object given an unknown key are refused, naming the field."""
+    from tampered import malformed
+
+    from uavplan.solvers.certificate import check_document
+
+    cases = malformed(documents[problem])
+    fields = {c.field for c in cases}
+    assert {"solve.objective", "solve.method", "solve.options", "front[0].waypoints[0]"} <= fields
+    if problem == 1:
+        assert {"instance.zones[0]", "instance.zones[0].shape"} <= fields
+    else:
+        setting = "instance.turning" if problem == 2 else "instance.reliability"
+        assert setting in fields
+    for bad in cases:
+        with pytest.raises(CertificateError) as caught:
+            check_document(bad.apply(documents[problem]), "c.json")
+        assert str(caught.value).startswith(f"c.json: field {bad.field}: "), (bad.what, caught)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda d: d["solve"].__setitem__("objective", "prob1"),
+         "field solve.objective: label of Problem 1 solves pareto, min-corrections, "
+         "min-length, weighted, not 'prob1'"),
+        (lambda d: d["solve"].__setitem__("method", "bnb"),
+         "field solve.method: 'bnb' is no method of Problem 1"),
+        (lambda d: d["solve"].__setitem__("backend", "highs"),
+         "field solve.backend: label of Problem 1 takes no backend"),
+        (lambda d: d["solve"]["options"].__setitem__("max_nodes", 5),
+         "field solve.options.max_nodes: not an option of label for pareto"),
+        (lambda d: d["solve"]["options"].__setitem__("start", "label"),
+         "field solve.options.start: label takes greedy, none, astar, ga, not 'label'"),
+        (lambda d: d["solve"]["options"].__setitem__("start", "nonsense"),
+         "field solve.options.start: expected one of none, greedy, label, astar, ga, got "),
+        (lambda d: d["instance"].__setitem__("turning", {"radius": 200.0, "heading_at_a": None,
+                                                        "model": "paper"}),
+         "field instance.turning: Problem 1 takes no turning settings"),
+    ],
+)  # fmt: skip
+def test_what_the_schema_cannot_say_is_refused_naming_the_field(documents, change, message):
+    """A method, objective, backend or option the problem's method does not take, or settings
+    of another problem: refused, naming the field."""
+    from uavplan.solvers.certificate import check_document
+
+    bad = copy.deepcopy(documents[1])
+    change(bad)
+    with pytest.raises(CertificateError, match=f"^c.json: {re.escape(message)}"):
+        check_document(bad, "c.json")
+
+
+def test_numbers_no_double_holds_and_fractions_that_are_none_are_exit_2_not_a_crash(
+    tmp_path, documents
+):
+    """A cap of 1e999 (infinity once read), an integer of 400 digits and a fraction 1/0 are
+    refused naming the field; so are turning settings the model refuses."""
+    text = json.dumps(documents[3])
+    bad = tmp_path / "bad.json"
+    cases = [
+        (text.replace('"cap": 8.0', '"cap": 1e999'),
+         "field instance.reliability.cap: a number beyond the range of a double"),
+        (text.replace('"cap": 8.0', '"cap": 1' + "0" * 400),
+         "field instance.reliability.cap: an integer beyond the range of a double"),
+        (re.sub('"probability_fraction": "[^"]*"', '"probability_fraction": "1/0"', text, count=1),
+         r"field front\[0\]\.probability_fraction: '1/0' does not match"),
+    ]  # fmt: skip
+    for changed, message in cases:
+        assert changed != text
+        bad.write_text(changed)
+        with pytest.raises(CertificateError, match=f"^{re.escape(str(bad))}: {message}"):
+            read_certificate(bad)
+    turned = copy.deepcopy(documents[2])
+    turned["instance"]["turning"]["heading_at_a"] = [2.0, 0.0, 0.0]
+    bad.write_text(json.dumps(turned))
+    with pytest.raises(CertificateError, match="field instance.turning: .*unit vector"):
+        read_certificate(bad)
