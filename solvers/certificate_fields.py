@@ -34,6 +34,7 @@ from ..model import Reliability, Turning
 from ..model.turning import MODELS
 from .options import BACKEND_NAMES, FORMULATION_NAMES, OPTIONS
 from .registry import (
+    CERTIFIERS,
     CERTIFY,
     COMMON,
     METHODS,
@@ -121,10 +122,7 @@ def _names(solve: dict[str, Any]) -> str | None:
             f"field solve.objective: {method} of Problem {problem} solves "
             f"{', '.join(map(str, solves))}, not {objective!r}"
         )
-    takes: dict[str, tuple[Any, ...] | None] = {
-        **dict.fromkeys(COMMON),
-        **options_of(problem, method, objective),
-    }
+    takes = _takes(problem, method, objective)
     for key in ("backend", "formulation"):
         if solve[key] is not None and key not in takes:
             return f"field solve.{key}: {method} of Problem {problem} takes no {key}"
@@ -139,6 +137,26 @@ def _names(solve: dict[str, Any]) -> str | None:
         if why is not None:
             return f"field solve.options.{key}: {why}"
     return None
+
+
+def _takes(problem: int, method: str, objective: str) -> dict[str, tuple[Any, ...] | None]:
+    """The options a certificate of ``method`` may record, each with the values it accepts.
+
+    A ``certify`` run that only one of its methods finished is recorded under that method's
+    name with ``certify``'s options (:func:`uavplan.solvers.certify.combine`), so a certifier
+    of the objective may hold those too.
+    """
+    runs = [method]
+    if method in CERTIFIERS.get((problem, objective), ()):
+        runs.append(CERTIFY)
+    takes: dict[str, tuple[Any, ...] | None] = dict.fromkeys(COMMON)
+    for run in runs:
+        for key, allowed in options_of(problem, run, objective).items():
+            if allowed is None or (key in takes and takes[key] is None):
+                takes[key] = None
+            else:
+                takes[key] = tuple(dict.fromkeys([*(takes.get(key) or ()), *allowed]))
+    return takes
 
 
 def _fractions(front: list[dict[str, Any]]) -> str | None:
