@@ -30,28 +30,38 @@ COMMON = ("time_limit", "progress")
 """Options every method takes."""
 
 
+ANSWERS = ("point", "front", "tradeoff")
+"""What an objective's answer is: one point; a (corrections, length) Pareto front, corrections
+strictly increasing and lengths strictly decreasing; or every non-dominated (probability,
+corrections, length), none of them dominating another."""
+
+
 @dataclass(frozen=True)
 class Objective:
-    """An objective: what is minimised, and the options it needs."""
+    """An objective: what is minimised, the options it needs, and what its answer is (one of
+    :data:`ANSWERS`)."""
 
     name: str
     summary: str
     needs: tuple[str, ...] = ()
+    answer: str = "point"
 
 
 OBJECTIVES: dict[str, Objective] = {
     o.name: o
     for o in (
-        Objective("pareto", "the whole (corrections, length) Pareto front (ε-constraint)"),
+        Objective("pareto", "the whole (corrections, length) Pareto front (ε-constraint)",
+                  answer="front"),
         Objective("min-corrections", "fewest corrections, then shortest (one point)"),
         Objective("min-length", "shortest, then fewest corrections (one point)"),
         Objective("weighted", "the minimiser of Eq. 14 with preference α (one supported point)",
                   needs=("preference",)),
-        Objective("prob1", "Problem 3: the front of the paths certain to reach B"),
+        Objective("prob1", "Problem 3: the front of the paths certain to reach B",
+                  answer="front"),
         Objective("max-probability", "Problem 3: the likeliest path within the budget, then "
                   "fewest corrections, then shortest"),
         Objective("tradeoff", "Problem 3: every non-dominated (probability, corrections, "
-                  "length) within the budget"),
+                  "length) within the budget", answer="tradeoff"),
     )
 }  # fmt: skip
 """Every objective, by name."""
@@ -234,6 +244,12 @@ def users(name: str) -> list[int]:
         if any(m.problem == p and (name in m.options or needing & set(m.objectives))
                for m in METHODS)
     ]  # fmt: skip
+
+
+def answer_of(objective: str) -> str:
+    """What the answer to ``objective`` is (:data:`ANSWERS`); a heuristic's label: one point."""
+    known = OBJECTIVES.get(objective)
+    return "point" if known is None else known.answer
 
 
 def certifiers(problem: int, objective: str) -> tuple[str, str]:

@@ -11,13 +11,20 @@ from the certificate's ``source`` with the certificate's parameters) and checks 
    and correction model: the path is feasible; the corrections, the length, the probability
    and its exact fraction, and every waypoint are the checker's own, to the last bit; the gap
    is ``(length - bound) / length``; an optimal point's bound does not exceed its length;
-3. the front itself: corrections strictly increasing and lengths strictly decreasing (for the
-   ``pareto`` and ``prob1`` fronts), and a status that says optimal only if every point is;
+3. the front itself, as the objective's answer is (:data:`~uavplan.solvers.registry.ANSWERS`):
+   corrections strictly increasing and lengths strictly decreasing for a Pareto front
+   (:data:`FRONTS`), no point dominating another in a trade-off, one point at most otherwise;
+   a status that says optimal only if every point is, and provers that are methods the solve
+   ran;
 4. with ``resolve``, the same question solved again by another exact method (the certifier of
    the objective that did not make the certificate, or label-setting's partner), whose front
    must have the same corrections, lengths (to the package's tolerance) and probabilities.
 
-Each failed claim is one sentence naming the point and the field.
+Steps 1 to 3 prove what the certificate shows: its paths, their values and their order. What
+it claims beyond them -- that no path is missing or shorter (optimal), that none exists
+(infeasible) -- only a second search can prove, so without ``resolve`` the verdict lists those
+claims as not checked (:attr:`Verdict.unchecked`), and its last line never says "every claim
+holds" while one is. Each failed claim is one sentence naming the point and the field.
 """
 
 from __future__ import annotations
@@ -30,14 +37,25 @@ from typing import Any
 
 from ..model import Instance, InstanceError, Reliability, Turning, check, load
 from ..model.zones import as_zones, zone_to_dict
-from .certificate import CertificateError, file_digest, instance_digest
+from .certificate import CertificateError, check_document, file_digest, instance_digest
 from .certify import same_values, values
-from .registry import CERTIFIERS, options_of
+from .registry import (
+    CERTIFIERS,
+    CERTIFY,
+    OBJECTIVES,
+    answer_of,
+    certifiers,
+    find,
+    options_of,
+)
 from .status import Status
 from .tolerance import same_length
 
-FRONTS = ("pareto", "prob1")
+FRONTS = tuple(o.name for o in OBJECTIVES.values() if o.answer == "front")
 """The objectives whose answer is a (corrections, length) Pareto front."""
+
+RESOLVE_HINT = "run with --resolve"
+"""How to check what only a second search proves (the CLI's flag; ``resolve=True`` in Python)."""
 
 
 @dataclass
@@ -47,9 +65,13 @@ class Verdict:
     Attributes
     ----------
     failures
-        Every claim that does not hold, one sentence each (empty: the certificate holds).
+        Every checked claim that does not hold, one sentence each.
     checked
-        What was checked, one line each (the instance, each point, the re-solve).
+        What was checked, one line each: the instance, each point, then each claim of the
+        answer (``"feasibility of every path: ..."``, ``"optimality: re-proved by milp ..."``).
+    unchecked
+        Each claim that was not checked, as ``"<claim>: <why not>"`` (``"optimality: not
+        re-proved (run with --resolve)"``): what a reader must not take as proved.
     notes
         What was seen but proves nothing against the certificate (a file whose bytes differ
         from the certified file's while its content is the same).
@@ -57,24 +79,35 @@ class Verdict:
 
     failures: list[str] = field(default_factory=list)
     checked: list[str] = field(default_factory=list)
+    unchecked: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
 
     @property
     def holds(self) -> bool:
-        """Whether every claim holds."""
+        """Whether every checked claim holds (:attr:`unchecked` says what was not checked)."""
         return not self.failures
 
+    @property
+    def complete(self) -> bool:
+        """Whether every claim was checked and holds."""
+        return self.holds and not self.unchecked
+
     def summary(self) -> str:
-        """For humans: what was checked, the notes, and each failure."""
+        """For humans: what was checked and what was not, the notes, each failure, and a last
+        line that says "every claim holds" only if every claim was checked."""
         lines = [f"checked: {c}" for c in self.checked]
+        lines += [f"not checked: {u}" for u in self.unchecked]
         lines += [f"note: {n}" for n in self.notes]
         lines += [f"FAILED: {f}" for f in self.failures]
         count = len(self.failures)
-        verdict = (
-            "every claim holds"
-            if self.holds
-            else f"{count} claim{'s' if count > 1 else ''} fail{'' if count > 1 else 's'}"
-        )
+        if not self.holds:
+            verdict = f"{count} claim{'s' if count > 1 else ''} fail{'' if count > 1 else 's'}"
+        elif self.unchecked:
+            names = dict.fromkeys(u.split(":")[0].split(" (")[0] for u in self.unchecked)
+            hint = f" ({RESOLVE_HINT})" if any(RESOLVE_HINT in u for u in self.unchecked) else ""
+            verdict = f"every checked claim holds; not checked: {', '.join(names)}{hint}"
+        else:
+            verdict = "every claim holds"
         return "\n".join([*lines, f"certificate: {verdict}"])
 
 
@@ -105,15 +138,20 @@ def verify(
     Returns
     -------
     Verdict
-        The failed claims (none when the certificate holds), and what was checked.
+        The failed claims (none when every checked claim holds), what was checked, and what
+        was not (without ``resolve``: optimality and infeasibility; with it, a re-solve that
+        stopped before its proof).
 
     Raises
     ------
     CertificateError
-        If the instance cannot be found (no ``source`` and none given).
+        If a field of ``document`` is refused
+        (:func:`~uavplan.solvers.certificate.check_document`), or the instance cannot be
+        found (no ``source`` and none given).
     InstanceError
         If the instance's file cannot be read.
     """
+    check_document(document, "the certificate")
     verdict = Verdict()
     inst = _instance(document, instance, verdict)
     if inst is None:
@@ -121,11 +159,29 @@ def verify(
     solved = document["solve"]
     problem = solved["problem"]
     turning, reliability = _settings(document["instance"])
+    failed = len(verdict.failures)
     for i, point in enumerate(document["front"], start=1):
         _point(inst, point, i, problem, turning, reliability, verdict)
+    if len(verdict.failures) == failed:
+        count = len(document["front"])
+        flown = f"{count} paths, each" if count > 1 else "1 path,"
+        flown += " as the checker flies it"
+        verdict.checked.append(f"feasibility of every path: {flown if count else 'no path'}")
+    failed = len(verdict.failures)
     _front(document, verdict)
+    _answer(document, verdict)
+    _provers(document, verdict)
+    if len(verdict.failures) == failed:
+        verdict.checked.append(f"the answer's form: {_form(document)}")
+    claims = _claims(document)
+    if not claims:
+        verdict.checked.append(
+            f"optimality: none claimed (status {document['status']}, no point proved)"
+        )
     if resolve:
-        _resolve(inst, document, turning, reliability, verdict, time_limit)
+        _resolve(inst, document, turning, reliability, verdict, time_limit, claims)
+    else:
+        verdict.unchecked += [f"{c} ({what}): not re-proved ({RESOLVE_HINT})" for c, what in claims]
     return verdict
 
 
@@ -304,6 +360,83 @@ def _front(document: dict[str, Any], verdict: Verdict) -> None:
         verdict.failures.append("status: infeasible, yet the front holds a path")
 
 
+def _answer(document: dict[str, Any], verdict: Verdict) -> None:
+    """The front is the objective's kind of answer: no point of a trade-off dominates another
+    (probability by its exact fraction), and a one-point objective has one point at most."""
+    front, objective = document["front"], document["solve"]["objective"]
+    answer = answer_of(objective)
+    if answer == "point" and len(front) > 1:
+        verdict.failures.append(f"front: {len(front)} points, yet {objective} answers with one")
+    if answer != "tradeoff":
+        return
+    for a in front:
+        for b in front:
+            pa, pb = _fraction(a), _fraction(b)
+            if a is b or pa is None or pb is None:
+                continue
+            if pa >= pb and a["corrections"] <= b["corrections"] and a["length"] <= b["length"]:
+                verdict.failures.append(
+                    f"front: the point with {b['corrections']} corrections, {b['length']!r} m "
+                    f"and p = {pb} is dominated by {a['corrections']}, {a['length']!r} m, "
+                    f"p = {pa}"
+                )
+                return
+
+
+def _provers(document: dict[str, Any], verdict: Verdict) -> None:
+    """Every prover a point names is a method the solve ran: the method itself (an exact
+    one), or both certifiers of ``certify``."""
+    solved = document["solve"]
+    problem, method, objective = solved["problem"], solved["method"], solved["objective"]
+    if method == CERTIFY:
+        ran: tuple[str, ...] = certifiers(problem, objective)
+    else:
+        ran = (method,) if find(problem, method).exact else ()
+    for i, point in enumerate(document["front"], start=1):
+        alien = [m for m in point["proved_by"] if m not in ran]
+        if alien:
+            what = f"it ran {' and '.join(ran)}" if ran else f"{method} is a heuristic"
+            verdict.failures.append(
+                f"front point {i} ({point['corrections']} corrections): proved by "
+                f"{', '.join(alien)}, which the solve did not run ({what})"
+            )
+
+
+def _form(document: dict[str, Any]) -> str:
+    """What the front and the status were checked to be, in words."""
+    front, objective = document["front"], document["solve"]["objective"]
+    answer = answer_of(objective)
+    if not front:
+        shape = "no point"
+    elif answer == "front":
+        shape = (
+            f"a Pareto front of {len(front)} point{'s' if len(front) > 1 else ''}, corrections "
+            "strictly increasing and lengths strictly decreasing"
+        )
+    elif answer == "tradeoff":
+        shape = f"{len(front)} points, none dominating another in probability, corrections, length"
+    else:
+        shape = f"one point, as {objective} answers"
+    return f"{shape}; status {document['status']}, consistent with its points"
+
+
+def _claims(document: dict[str, Any]) -> list[tuple[str, str]]:
+    """The claims only a second search can prove, each as (name, what it says)."""
+    status, front = document["status"], document["front"]
+    if status == Status.INFEASIBLE.value:
+        return [("infeasibility", "no path exists")]
+    if status == Status.OPTIMAL.value:
+        return [("optimality", "the answer is complete and every point optimal")]
+    proved = [p["corrections"] for p in front if p["status"] == Status.OPTIMAL.value]
+    if proved:
+        return [("optimality", f"of the points with {_counts(proved)} corrections")]
+    return []
+
+
+def _counts(counts: list[int]) -> str:
+    return ", ".join(map(str, counts))
+
+
 def _resolve(
     inst: Instance,
     document: dict[str, Any],
@@ -311,14 +444,20 @@ def _resolve(
     reliability: Reliability | None,
     verdict: Verdict,
     time_limit: float | None,
+    claims: list[tuple[str, str]],
 ) -> None:
+    """Solve the question again by the objective's other exact method: each claim is
+    re-proved, refuted, or listed as not re-proved with the reason (never passed over)."""
     from .pipeline import solve  # the pipeline imports the certificate module
 
     solved = document["solve"]
     problem, objective, method = solved["problem"], solved["objective"], solved["method"]
     pair = CERTIFIERS.get((problem, objective))
     if pair is None:
-        verdict.notes.append(f"no second exact method solves {objective} of Problem {problem}")
+        why = f"no exact method solves {objective} of Problem {problem}"
+        verdict.unchecked += [f"{c} ({what}): not re-proved ({why})" for c, what in claims]
+        if not claims:
+            verdict.notes.append(f"nothing re-solved: {why}")
         return
     other = pair[1] if method == pair[0] else pair[0]
     takes = options_of(problem, other, objective)
@@ -335,25 +474,35 @@ def _resolve(
         given["time_limit"] = time_limit
     again = solve(inst, other, objective, problem=problem, **given)
     if again.status not in (Status.OPTIMAL, Status.INFEASIBLE):
-        verdict.notes.append(
-            f"re-solve by {other} stopped before its proof ({again.status.value}); nothing "
-            "confirmed or refuted"
-        )
+        why = f"the re-solve by {other} stopped before its proof: {again.status.value}"
+        verdict.unchecked += [f"{c} ({what}): not re-proved ({why})" for c, what in claims]
+        if not claims:
+            verdict.notes.append(f"{why}; nothing confirmed or refuted")
         return
     claimed = [(p["corrections"], p["length"], _fraction(p)) for p in document["front"]]
     ours = values(again.front)
-    certified = document["status"] in (Status.OPTIMAL.value, Status.INFEASIBLE.value)
-    same = same_values(claimed, ours)
-    if certified and not same:
-        verdict.failures.append(
-            f"re-solve by {other}: the front is {_shown(ours)}, the certificate's {_shown(claimed)}"
-        )
-    elif not certified:
+    if not claims:
         verdict.notes.append(
             f"the certificate is {document['status']}; {other} finds the front {_shown(ours)}"
         )
-    else:
-        verdict.checked.append(f"re-solve by {other}: the same front")
+        return
+    if document["status"] not in (Status.OPTIMAL.value, Status.INFEASIBLE.value):
+        proved = [p for p in document["front"] if p["status"] == Status.OPTIMAL.value]
+        claimed = [(p["corrections"], p["length"], _fraction(p)) for p in proved]
+        missing = [c for c in claimed if not any(same_values([c], [o]) for o in ours)]
+        if missing:
+            verdict.failures.append(
+                f"re-solve by {other}: the front is {_shown(ours)}; the points claimed "
+                f"optimal {_shown(missing)} are not on it"
+            )
+            return
+    elif not same_values(claimed, ours):
+        verdict.failures.append(
+            f"re-solve by {other}: the front is {_shown(ours)}, the certificate's {_shown(claimed)}"
+        )
+        return
+    for claim, what in claims:
+        verdict.checked.append(f"{claim} ({what}): re-proved by {other}, the same answer")
 
 
 def _fraction(point: dict[str, Any]) -> Fraction | None:
@@ -369,4 +518,4 @@ def _shown(front: list[tuple[int, float, Fraction | None]]) -> str:
     return "[" + ", ".join(parts) + "]" if parts else "empty"
 
 
-__all__ = ["FRONTS", "Verdict", "verify"]
+__all__ = ["FRONTS", "RESOLVE_HINT", "Verdict", "verify"]

@@ -24,8 +24,12 @@ def test_an_honest_certificate_holds_and_so_does_its_resolve(doc):
     """Every claim of a fresh certificate holds; MILP re-solves it to the same front."""
     verdict = verify(doc, resolve=True)
     assert verdict.holds, verdict.failures
-    assert verdict.checked[-1] == "re-solve by milp: the same front"
-    assert "every claim holds" in verdict.summary()
+    assert verdict.complete and verdict.unchecked == []
+    assert verdict.checked[-1] == (
+        "optimality (the answer is complete and every point optimal): re-proved by milp, the "
+        "same answer"
+    )
+    assert verdict.summary().endswith("\ncertificate: every claim holds")
 
 
 @pytest.mark.parametrize(
@@ -68,6 +72,7 @@ def test_a_resolve_that_disagrees_is_a_failure(tmp_path, dataset1):
     assert [p["corrections"] for p in bad["front"]] == [8, 9]
     bad["front"].pop()
     bad["solve"]["method"] = "milp"
+    bad["front"][0]["proved_by"] = ["milp"]
     verdict = verify(bad, resolve=True)
     assert len(verdict.failures) == 1
     assert verdict.failures[0] == (

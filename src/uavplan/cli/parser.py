@@ -453,8 +453,10 @@ def _add_verify(sub: argparse._SubParsersAction) -> None:
         "verify",
         help="re-check a certificate with the independent checker (and, with --resolve, "
         "by another exact method)",
-        description="Exit 0 when every claim holds, 1 when one fails (each named), 2 for a "
-        "malformed certificate or an instance that cannot be read.",
+        description="Exit 0 when every checked claim holds (the verdict names each claim it "
+        "did not check: optimality and infeasibility, unless --resolve re-proves them), 1 when "
+        "one fails (each named), 2 for a malformed certificate (the field named) or an "
+        "instance that cannot be read.",
     )
     v.add_argument("certificate", metavar="FILE.json", help="a certificate of uavplan solve")
     v.add_argument(

@@ -11,7 +11,8 @@ from .usage import UsageError, as_json
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``uavplan verify``; return the exit code (0: every claim holds, 1: one fails)."""
+    """Run ``uavplan verify``; return the exit code (0: every checked claim holds, the verdict
+    naming any claim not checked; 1: one fails)."""
     if args.time_limit is not None and not args.resolve:
         raise UsageError("--time-limit: only used with --resolve")
     if args.time_limit is not None and not args.time_limit > 0:
@@ -26,8 +27,10 @@ def run(args: argparse.Namespace) -> int:
                 {
                     "certificate": args.certificate,
                     "holds": verdict.holds,
+                    "complete": verdict.complete,
                     "failures": verdict.failures,
                     "checked": verdict.checked,
+                    "unchecked": verdict.unchecked,
                     "notes": verdict.notes,
                 }
             )

@@ -26,7 +26,9 @@ def test_a_certificate_verifies_and_three_tampered_copies_fail(run_cli, certific
     """verify: 0 for the certificate; 1 naming the claim for a changed path point, a changed
     parameter and a shortened length."""
     ran = run_cli("verify", "c.json")
-    assert (ran.code, ran.err) == (0, "") and ran.out.endswith("certificate: every claim holds\n")
+    assert (ran.code, ran.err) == (0, "") and ran.out.endswith(
+        "certificate: every checked claim holds; not checked: optimality (run with --resolve)\n"
+    )
     cases = [
         (lambda d: d["front"][0]["path"].__setitem__(2, 250),
          "FAILED: front point 1 (8 corrections): the path is infeasible: "),
@@ -49,7 +51,11 @@ def test_verify_resolve_and_json(run_cli, certificate):
     assert ran.code == 0
     out = json.loads(ran.out)
     assert out["holds"] is True and out["failures"] == []
-    assert out["checked"][-1] == "re-solve by milp: the same front"
+    assert out["complete"] is True and out["unchecked"] == []
+    assert out["checked"][-1] == (
+        "optimality (the answer is complete and every point optimal): re-proved by milp, the "
+        "same answer"
+    )
 
 
 @pytest.mark.parametrize(
@@ -113,7 +119,10 @@ def test_a_certificate_of_standard_input_records_no_source(tmp_path):
     assert json.loads((tmp_path / "c.json").read_text())["instance"]["source"] is None
     ran = subprocess.run([*uavplan, "verify", "c.json", "dataset2", "--quiet"],
                          capture_output=True, text=True, cwd=tmp_path)  # fmt: skip
-    assert (ran.returncode, ran.stdout) == (0, "certificate: every claim holds\n")
+    assert (ran.returncode, ran.stdout) == (
+        0,
+        "certificate: every checked claim holds; not checked: optimality (run with --resolve)\n",
+    )
 
 
 def test_export_model_quiet_says_nothing(run_cli):

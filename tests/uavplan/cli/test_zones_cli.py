@@ -51,7 +51,9 @@ def test_a_certificate_with_zones_verifies(run_cli, zoned):
     assert doc["instance"]["zones"] == [zone_to_dict(z) for z in inst.zones]
     assert len(doc["instance"]["zones"]) == 30
     ran = run_cli("verify", "c.json")
-    assert (ran.code, ran.err) == (0, "") and ran.out.endswith("certificate: every claim holds\n")
+    assert (ran.code, ran.err) == (0, "") and ran.out.endswith(
+        "certificate: every checked claim holds; not checked: optimality (run with --resolve)\n"
+    )
 
 
 def test_a_tampered_zone_in_the_certificate_is_refused(run_cli, zoned):
