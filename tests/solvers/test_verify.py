@@ -1,8 +1,10 @@
 """Tests of verify: a certificate holds, and every kind of tampering is caught and named."""
 
 import copy
+import re
 
 import pytest
+from tampered import CLAIMS, malformed
 
 import uavplan
 from uavplan.model import Turning, write_instance
@@ -117,3 +119,115 @@ def test_a_certificate_of_an_instance_in_memory_needs_the_instance(tmp_path, dat
     with pytest.raises(CertificateError, match="names no source"):
         verify(read_certificate(cert))
     assert verify(read_certificate(cert), "dataset2").holds
+
+
+@pytest.fixture(scope="module")
+def milp_front(tmp_path_factory):
+    """A 40-point instance whose front has two points, certified by the MILP (so that
+    ``resolve`` re-solves it by label-setting, in milliseconds), and the instance."""
+    from helpers import random_instance
+
+    inst = random_instance(5, n=40)
+    path = tmp_path_factory.mktemp("milp") / "c.json"
+    uavplan.solve(inst, method="milp", certificate=path)
+    doc = read_certificate(path)
+    assert [p["corrections"] for p in doc["front"]] == [2, 3]
+    return doc, inst
+
+
+@pytest.mark.parametrize("resolve", [False, True], ids=["plain", "resolve"])
+@pytest.mark.parametrize("claim", CLAIMS, ids=lambda c: c.what)
+def test_each_false_claim_is_refuted_or_named_as_not_checked(milp_front, claim, resolve):
+    """Every class of false claim whose paths stay feasible (a reversed front, a removed or a
+    dominated point, a longer path claimed optimal, infeasibility, a prover that did not
+    run): refuted, or listed as not checked, and never "every claim holds"."""
+    doc, inst = milp_front
+    verdict = verify(claim.apply(doc, inst), inst, resolve=resolve)
+    expected = claim.resolved if resolve else claim.plain
+    text = verdict.summary()
+    assert (0 if verdict.holds else 1) == expected.code, text
+    assert all(words in text for words in expected.words), text
+    assert "every claim holds" not in text and not verdict.complete
+
+
+@pytest.mark.parametrize("resolve", [False, True], ids=["plain", "resolve"])
+def test_the_honest_certificate_says_what_it_checked(milp_front, resolve):
+    """Unchanged, the certificate holds; without resolve its optimality is named as not
+    checked, with it as re-proved by label-setting, and only then is every claim said to
+    hold."""
+    doc, inst = milp_front
+    verdict = verify(doc, inst, resolve=resolve)
+    assert verdict.holds, verdict.failures
+    assert "feasibility of every path: 2 paths, each as the checker flies it" in verdict.checked
+    if resolve:
+        assert verdict.complete and verdict.summary().endswith("certificate: every claim holds")
+        assert verdict.checked[-1].endswith("re-proved by label, the same answer")
+    else:
+        assert verdict.unchecked == [
+            "optimality (the answer is complete and every point optimal): not re-proved (run "
+            "with --resolve)"
+        ]
+        assert verdict.summary().endswith(
+            "certificate: every checked claim holds; not checked: optimality (run with --resolve)"
+        )
+
+
+@pytest.mark.parametrize("resolve", [False, True], ids=["plain", "resolve"])
+def test_a_malformed_document_is_refused_before_any_claim_is_checked(milp_front, resolve):
+    """Each unknown enum value and each unknown key of the schema's walk, and the reported
+    case (an unknown objective over a reversed front): a CertificateError naming the field,
+    with or without resolve."""
+    doc, inst = milp_front
+    cases = malformed(doc)
+    assert len(cases) >= 15
+    for bad in cases:
+        with pytest.raises(
+            CertificateError, match=f"^the certificate: field {re.escape(bad.field)}: "
+        ):
+            verify(bad.apply(doc), inst, resolve=resolve)
+    bogus = copy.deepcopy(doc)
+    bogus["solve"]["objective"] = "bogus"
+    bogus["front"].reverse()
+    with pytest.raises(CertificateError, match="field solve.objective: 'bogus' is not one of"):
+        verify(bogus, inst, resolve=resolve)
+
+
+def test_a_heuristic_claiming_optimal_fails_and_a_heuristic_answer_claims_nothing(tmp_path):
+    """A heuristic's certificate checks every claim it makes (feasibility); one that claims
+    a proof names a prover that did not run."""
+    from helpers import random_instance
+
+    inst = random_instance(5, n=40)
+    path = tmp_path / "c.json"
+    uavplan.solve(inst, method="astar", certificate=path)
+    doc = read_certificate(path)
+    verdict = verify(doc, inst)
+    assert verdict.complete, verdict.summary()
+    assert "optimality: none claimed (status feasible, no point proved)" in verdict.checked
+    for p in doc["front"]:
+        p.update(status="optimal", proved_by=["label"], bound=p["length"], gap=0.0)
+    doc["status"] = "optimal"
+    verdict = verify(doc, inst)
+    k = doc["front"][0]["corrections"]
+    assert verdict.failures == [
+        f"front point 1 ({k} corrections): proved by label, which the solve did not run (astar "
+        "is a heuristic)"
+    ]
+
+
+def test_a_trade_off_with_a_dominated_point_and_two_points_of_one_point_objectives_fail(
+    tmp_path,
+):
+    """Problem 3's trade-off: a point repeated is dominated; a one-point objective (here
+    max-probability) answered with two points fails, naming the objective."""
+    inst, rel = case("tight", 2)
+    for objective, failure in (
+        ("tradeoff", "front: the point with "),
+        ("max-probability", "front: 2 points, yet max-probability answers with one"),
+    ):
+        path = tmp_path / f"{objective}.json"
+        uavplan.solve(inst, problem=3, objective=objective, reliability=rel, certificate=path)
+        doc = read_certificate(path)
+        assert verify(doc, inst).holds
+        doc["front"].append(copy.deepcopy(doc["front"][-1]))
+        assert verify(doc, inst).failures[0].startswith(failure), verify(doc, inst).failures

@@ -1,8 +1,10 @@
 """Tests of ``uavplan solve --certificate``, ``--require-optimal`` and ``uavplan verify``."""
 
+import copy
 import json
 
 import pytest
+from tampered import CLAIMS
 
 
 @pytest.fixture
@@ -129,3 +131,97 @@ def test_export_model_quiet_says_nothing(run_cli):
     """export-model --quiet writes the file and prints nothing."""
     ran = run_cli("export-model", "dataset2", "--budget", "12", "-o", "d2.mps", "--quiet")
     assert (ran.code, ran.out, ran.err) == (0, "", "") and (ran.folder / "d2.mps").stat().st_size
+
+
+@pytest.fixture(scope="module")
+def milp_certificate(tmp_path_factory):
+    """A 40-point instance in i.csv whose front has two points, certified by the MILP in
+    c.json (``--resolve`` re-solves it by label-setting, in milliseconds)."""
+    import uavplan
+    from uavplan.model import load, write_instance
+
+    from helpers import random_instance
+
+    folder = tmp_path_factory.mktemp("milp")
+    write_instance(random_instance(5, n=40), folder / "i.csv")
+    inst = load(folder / "i.csv")
+    uavplan.solve(inst, method="milp", certificate=folder / "c.json", source=folder / "i.csv")
+    return json.loads((folder / "c.json").read_text()), inst
+
+
+@pytest.mark.parametrize("resolve", [False, True], ids=["plain", "resolve"])
+@pytest.mark.parametrize("claim", CLAIMS, ids=lambda c: c.what)
+def test_each_false_claim_is_exit_1_or_named_as_not_checked(
+    run_cli, milp_certificate, claim, resolve
+):
+    """verify of each class of false claim: exit 1 naming it, or exit 0 with the claim listed
+    as not checked and a last line that says so, never "every claim holds"."""
+    doc, inst = milp_certificate
+    (run_cli("--help").folder / "bad.json").write_text(json.dumps(claim.apply(doc, inst)))
+    ran = run_cli("verify", "bad.json", *(["--resolve"] if resolve else []))
+    expected = claim.resolved if resolve else claim.plain
+    assert (ran.code, ran.err) == (expected.code, ""), ran.out
+    assert all(words in ran.out for words in expected.words), ran.out
+    assert "every claim holds" not in ran.out
+    quiet = run_cli("verify", "bad.json", "--quiet", *(["--resolve"] if resolve else []))
+    assert quiet.code == expected.code and "every claim holds" not in quiet.out
+    out = run_cli("verify", "bad.json", "--json", *(["--resolve"] if resolve else [])).json()
+    assert out["complete"] is False and out["holds"] is (expected.code == 0)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (lambda d: (d["solve"].__setitem__("objective", "bogus"), d["front"].reverse()),
+         "field solve.objective: 'bogus' is not one of ['pareto', "),
+        (lambda d: d["solve"].__setitem__("backend", "gurobi"),
+         "field solve.backend: 'gurobi' is not one of ['highs', "),
+        (lambda d: d["solve"].__setitem__("formulation", "mtz"),
+         "field solve.formulation: 'mtz' is not one of ['big-m', "),
+        (lambda d: d["solve"].__setitem__("method", "simplex"),
+         "field solve.method: 'simplex' is not one of ['label', "),
+        (lambda d: d.__setitem__("status", "proved"),
+         "field status: 'proved' is not one of ['optimal', "),
+        (lambda d: d["instance"]["parameters"].__setitem__("gamma", 1.0),
+         "field instance.parameters: Additional properties are not allowed ('gamma' was "),
+        (lambda d: d["front"][0]["waypoints"][1].__setitem__("note", "x"),
+         "field front[0].waypoints[1]: Additional properties are not allowed ('note' was "),
+    ],
+)  # fmt: skip
+def test_an_unknown_name_or_key_is_exit_2_naming_the_field(run_cli, milp_certificate, change,
+                                                           message):  # fmt: skip
+    """An unknown objective (the front reversed besides), backend, formulation, method or
+    status, or an unknown key in a nested object: exit 2, one line naming the field, with
+    or without --resolve."""
+    doc = copy.deepcopy(milp_certificate[0])
+    change(doc)
+    (run_cli("--help").folder / "bad.json").write_text(json.dumps(doc))
+    for resolve in ([], ["--resolve"]):
+        ran = run_cli("verify", "bad.json", *resolve)
+        assert (ran.code, ran.out) == (2, "") and ran.err.count("\n") == 1
+        assert ran.err.startswith(f"uavplan: error: bad.json: {message}"), ran.err
+
+
+def test_the_reported_certificates_are_exit_2_naming_the_field(run_cli, certificate):
+    """Data set 1's certificate with an unknown key in instance.turning, a cap of 1e999 and a
+    probability fraction 1/0: exit 2 naming the field, not a pass and not a crash (exit 3)."""
+    text = certificate.read_text()
+    doc = json.loads(text)
+    turning = copy.deepcopy(doc)
+    turning["solve"]["problem"] = 2
+    turning["instance"]["turning"] = {"radius": 200.0, "heading_at_a": None,
+                                      "model": "geometric", "extra": 1}  # fmt: skip
+    cases = [
+        (json.dumps(turning), "field instance.turning: Additional properties are not allowed"),
+        (json.dumps(doc).replace('"reliability": null', '"reliability": {"success": 0.8, '
+                                 '"cap": 1e999}'),
+         "field instance.reliability.cap: a number beyond the range of a double"),
+    ]  # fmt: skip
+    point = doc["front"][0]
+    point.update(probability=1.0, probability_fraction="1/0")
+    cases.append((json.dumps(doc), "field front[0].probability_fraction: '1/0' does not match"))
+    for text, message in cases:
+        (certificate.parent / "bad.json").write_text(text)
+        ran = run_cli("verify", "bad.json")
+        assert (ran.code, ran.out) == (2, ""), ran.err
+        assert ran.err.startswith(f"uavplan: error: bad.json: {message}"), ran.err
