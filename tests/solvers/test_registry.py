@@ -48,3 +48,16 @@ def test_method_lists_per_problem():
     ]  # fmt: skip
     assert registry.methods(3) == ["label", "outcome-label", "bnb", "milp", "enumerate", "certify"]
     assert registry.all_methods()[:5] == ["label", "milp", "certify", "ga", "ga-traditional"]
+
+
+def test_every_exact_objective_can_be_re_proved_and_says_what_its_answer_is():
+    """Each objective an exact method solves has two certifiers (so that verify --resolve
+    can always re-solve it), and each names its answer's form, which verify checks."""
+    from uavplan.solvers.verify import FRONTS
+
+    for m in registry.METHODS:
+        for objective in m.objectives if m.exact else ():
+            assert (m.problem, objective) in registry.CERTIFIERS, (m.problem, objective)
+    assert {o.answer for o in registry.OBJECTIVES.values()} == set(registry.ANSWERS)
+    assert FRONTS == ("pareto", "prob1")
+    assert registry.answer_of("tradeoff") == "tradeoff" and registry.answer_of("astar") == "point"

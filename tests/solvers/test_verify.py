@@ -231,3 +231,29 @@ def test_a_trade_off_with_a_dominated_point_and_two_points_of_one_point_objectiv
         assert verify(doc, inst).holds
         doc["front"].append(copy.deepcopy(doc["front"][-1]))
         assert verify(doc, inst).failures[0].startswith(failure), verify(doc, inst).failures
+
+
+def test_a_resolve_stopped_before_its_proof_leaves_the_claim_not_checked(milp_front, monkeypatch):
+    """A re-solve that a limit stopped proves nothing either way: the optimality claim is
+    listed as not re-proved, with the reason, and the verdict does not say every claim holds."""
+    import dataclasses
+
+    from uavplan.solvers import pipeline
+    from uavplan.solvers.status import Status
+
+    real = pipeline.solve
+
+    def stopped(*args, **kwargs):
+        return dataclasses.replace(real(*args, **kwargs), status=Status.TIME_LIMIT)
+
+    monkeypatch.setattr(pipeline, "solve", stopped)
+    doc, inst = milp_front
+    verdict = verify(doc, inst, resolve=True, time_limit=5.0)
+    assert verdict.holds and not verdict.complete
+    assert verdict.unchecked == [
+        "optimality (the answer is complete and every point optimal): not re-proved (the "
+        "re-solve by label stopped before its proof: time_limit)"
+    ]
+    assert verdict.summary().endswith(
+        "certificate: every checked claim holds; not checked: optimality"
+    )

@@ -219,6 +219,23 @@ def _shorter(doc: dict) -> None:
     doc["front"][0]["length"] -= 1.0
 
 
+def _bogus_objective(doc: dict) -> None:
+    doc["solve"]["objective"] = "bogus"
+
+
+def _certificate_text(old: str, new: str) -> Callable[[Path], None]:
+    """Data set 2's certificate in c.json, its text changed (for what JSON cannot hold once
+    read, such as a number that overflows)."""
+
+    def setup(folder: Path) -> None:
+        _certificate()(folder)
+        text = (folder / "c.json").read_text(encoding="utf-8")
+        assert old in text
+        (folder / "c.json").write_text(text.replace(old, new), encoding="utf-8")
+
+    return setup
+
+
 # --- the cases ------------------------------------------------------------------------------
 
 WRITERS = {
@@ -387,6 +404,13 @@ CASES: list[Case] = [
          "", _certificate(_shorter)),
     Case("verify a file that is not JSON", ["verify", "c.json"], 2,
          "uavplan: error: c.json: not a JSON document", _not_json),
+    Case("verify a certificate whose objective is unknown", ["verify", "c.json", "--resolve"],
+         2, "uavplan: error: c.json: field solve.objective: 'bogus' is not one of",
+         _certificate(_bogus_objective)),
+    Case("verify a certificate with a reliability cap of 1e999", ["verify", "c.json"], 2,
+         "uavplan: error: c.json: field instance.reliability.cap: a number beyond the range",
+         _certificate_text('"reliability": null', '"reliability": {"success": 0.8, '
+                           '"cap": 1e999}')),
     Case("solve --require-optimal with a heuristic", ["solve", "dataset2", "--method", "ga",
          "--quiet", "--require-optimal"], 4, "uavplan: not proved optimal (--require-optimal)"),
     Case("generate --delta 100", ["generate", "--area-km", "10", "--delta", "100", "-o",
