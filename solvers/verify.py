@@ -30,7 +30,6 @@ holds" while one is. Each failed claim is one sentence naming the point and the 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
 from typing import Any
@@ -39,76 +38,14 @@ from ..model import Instance, InstanceError, Reliability, Turning, check, load
 from ..model.zones import as_zones, zone_to_dict
 from .certificate import CertificateError, check_document, file_digest, instance_digest
 from .certify import same_values, values
-from .registry import (
-    CERTIFIERS,
-    CERTIFY,
-    OBJECTIVES,
-    answer_of,
-    certifiers,
-    find,
-    options_of,
-)
+from .registry import CERTIFIERS, OBJECTIVES, options_of
 from .status import Status
 from .tolerance import same_length
+from .verdict import RESOLVE_HINT, Verdict
+from .verify_claims import answer_failures, form, fraction, open_claims, prover_failures
 
 FRONTS = tuple(o.name for o in OBJECTIVES.values() if o.answer == "front")
 """The objectives whose answer is a (corrections, length) Pareto front."""
-
-RESOLVE_HINT = "run with --resolve"
-"""How to check what only a second search proves (the CLI's flag; ``resolve=True`` in Python)."""
-
-
-@dataclass
-class Verdict:
-    """What :func:`verify` found.
-
-    Attributes
-    ----------
-    failures
-        Every checked claim that does not hold, one sentence each.
-    checked
-        What was checked, one line each: the instance, each point, then each claim of the
-        answer (``"feasibility of every path: ..."``, ``"optimality: re-proved by milp ..."``).
-    unchecked
-        Each claim that was not checked, as ``"<claim>: <why not>"`` (``"optimality: not
-        re-proved (run with --resolve)"``): what a reader must not take as proved.
-    notes
-        What was seen but proves nothing against the certificate (a file whose bytes differ
-        from the certified file's while its content is the same).
-    """
-
-    failures: list[str] = field(default_factory=list)
-    checked: list[str] = field(default_factory=list)
-    unchecked: list[str] = field(default_factory=list)
-    notes: list[str] = field(default_factory=list)
-
-    @property
-    def holds(self) -> bool:
-        """Whether every checked claim holds (:attr:`unchecked` says what was not checked)."""
-        return not self.failures
-
-    @property
-    def complete(self) -> bool:
-        """Whether every claim was checked and holds."""
-        return self.holds and not self.unchecked
-
-    def summary(self) -> str:
-        """For humans: what was checked and what was not, the notes, each failure, and a last
-        line that says "every claim holds" only if every claim was checked."""
-        lines = [f"checked: {c}" for c in self.checked]
-        lines += [f"not checked: {u}" for u in self.unchecked]
-        lines += [f"note: {n}" for n in self.notes]
-        lines += [f"FAILED: {f}" for f in self.failures]
-        count = len(self.failures)
-        if not self.holds:
-            verdict = f"{count} claim{'s' if count > 1 else ''} fail{'' if count > 1 else 's'}"
-        elif self.unchecked:
-            names = dict.fromkeys(u.split(":")[0].split(" (")[0] for u in self.unchecked)
-            hint = f" ({RESOLVE_HINT})" if any(RESOLVE_HINT in u for u in self.unchecked) else ""
-            verdict = f"every checked claim holds; not checked: {', '.join(names)}{hint}"
-        else:
-            verdict = "every claim holds"
-        return "\n".join([*lines, f"certificate: {verdict}"])
 
 
 def verify(
@@ -169,11 +106,10 @@ def verify(
         verdict.checked.append(f"feasibility of every path: {flown if count else 'no path'}")
     failed = len(verdict.failures)
     _front(document, verdict)
-    _answer(document, verdict)
-    _provers(document, verdict)
+    verdict.failures += answer_failures(document) + prover_failures(document)
     if len(verdict.failures) == failed:
-        verdict.checked.append(f"the answer's form: {_form(document)}")
-    claims = _claims(document)
+        verdict.checked.append(f"the answer's form: {form(document)}")
+    claims = open_claims(document)
     if not claims:
         verdict.checked.append(
             f"optimality: none claimed (status {document['status']}, no point proved)"
@@ -360,83 +296,6 @@ def _front(document: dict[str, Any], verdict: Verdict) -> None:
         verdict.failures.append("status: infeasible, yet the front holds a path")
 
 
-def _answer(document: dict[str, Any], verdict: Verdict) -> None:
-    """The front is the objective's kind of answer: no point of a trade-off dominates another
-    (probability by its exact fraction), and a one-point objective has one point at most."""
-    front, objective = document["front"], document["solve"]["objective"]
-    answer = answer_of(objective)
-    if answer == "point" and len(front) > 1:
-        verdict.failures.append(f"front: {len(front)} points, yet {objective} answers with one")
-    if answer != "tradeoff":
-        return
-    for a in front:
-        for b in front:
-            pa, pb = _fraction(a), _fraction(b)
-            if a is b or pa is None or pb is None:
-                continue
-            if pa >= pb and a["corrections"] <= b["corrections"] and a["length"] <= b["length"]:
-                verdict.failures.append(
-                    f"front: the point with {b['corrections']} corrections, {b['length']!r} m "
-                    f"and p = {pb} is dominated by {a['corrections']}, {a['length']!r} m, "
-                    f"p = {pa}"
-                )
-                return
-
-
-def _provers(document: dict[str, Any], verdict: Verdict) -> None:
-    """Every prover a point names is a method the solve ran: the method itself (an exact
-    one), or both certifiers of ``certify``."""
-    solved = document["solve"]
-    problem, method, objective = solved["problem"], solved["method"], solved["objective"]
-    if method == CERTIFY:
-        ran: tuple[str, ...] = certifiers(problem, objective)
-    else:
-        ran = (method,) if find(problem, method).exact else ()
-    for i, point in enumerate(document["front"], start=1):
-        alien = [m for m in point["proved_by"] if m not in ran]
-        if alien:
-            what = f"it ran {' and '.join(ran)}" if ran else f"{method} is a heuristic"
-            verdict.failures.append(
-                f"front point {i} ({point['corrections']} corrections): proved by "
-                f"{', '.join(alien)}, which the solve did not run ({what})"
-            )
-
-
-def _form(document: dict[str, Any]) -> str:
-    """What the front and the status were checked to be, in words."""
-    front, objective = document["front"], document["solve"]["objective"]
-    answer = answer_of(objective)
-    if not front:
-        shape = "no point"
-    elif answer == "front":
-        shape = (
-            f"a Pareto front of {len(front)} point{'s' if len(front) > 1 else ''}, corrections "
-            "strictly increasing and lengths strictly decreasing"
-        )
-    elif answer == "tradeoff":
-        shape = f"{len(front)} points, none dominating another in probability, corrections, length"
-    else:
-        shape = f"one point, as {objective} answers"
-    return f"{shape}; status {document['status']}, consistent with its points"
-
-
-def _claims(document: dict[str, Any]) -> list[tuple[str, str]]:
-    """The claims only a second search can prove, each as (name, what it says)."""
-    status, front = document["status"], document["front"]
-    if status == Status.INFEASIBLE.value:
-        return [("infeasibility", "no path exists")]
-    if status == Status.OPTIMAL.value:
-        return [("optimality", "the answer is complete and every point optimal")]
-    proved = [p["corrections"] for p in front if p["status"] == Status.OPTIMAL.value]
-    if proved:
-        return [("optimality", f"of the points with {_counts(proved)} corrections")]
-    return []
-
-
-def _counts(counts: list[int]) -> str:
-    return ", ".join(map(str, counts))
-
-
 def _resolve(
     inst: Instance,
     document: dict[str, Any],
@@ -479,7 +338,7 @@ def _resolve(
         if not claims:
             verdict.notes.append(f"{why}; nothing confirmed or refuted")
         return
-    claimed = [(p["corrections"], p["length"], _fraction(p)) for p in document["front"]]
+    claimed = [(p["corrections"], p["length"], fraction(p)) for p in document["front"]]
     ours = values(again.front)
     if not claims:
         verdict.notes.append(
@@ -488,7 +347,7 @@ def _resolve(
         return
     if document["status"] not in (Status.OPTIMAL.value, Status.INFEASIBLE.value):
         proved = [p for p in document["front"] if p["status"] == Status.OPTIMAL.value]
-        claimed = [(p["corrections"], p["length"], _fraction(p)) for p in proved]
+        claimed = [(p["corrections"], p["length"], fraction(p)) for p in proved]
         missing = [c for c in claimed if not any(same_values([c], [o]) for o in ours)]
         if missing:
             verdict.failures.append(
@@ -503,11 +362,6 @@ def _resolve(
         return
     for claim, what in claims:
         verdict.checked.append(f"{claim} ({what}): re-proved by {other}, the same answer")
-
-
-def _fraction(point: dict[str, Any]) -> Fraction | None:
-    text = point.get("probability_fraction")
-    return None if text is None else Fraction(text)
 
 
 def _shown(front: list[tuple[int, float, Fraction | None]]) -> str:
