@@ -16,8 +16,10 @@ schema) and :func:`registry_error` (on a document the schema accepts):
 2. the method is one of the problem's, the objective one that method solves (a heuristic's:
    the label it reports), and the backend, the formulation and each option one it takes,
    each option's value one :data:`~uavplan.solvers.options.OPTIONS` accepts;
-3. every ``probability_fraction`` is a fraction (the schema's pattern already refuses a zero
-   denominator; this also refuses one too long to read);
+3. the start and end times are ISO 8601 times with their UTC offset (the schema's
+   ``date-time`` format, which validators need not check); every ``probability_fraction`` is
+   a fraction (the schema's pattern already refuses a zero denominator; this also refuses one
+   too long to read);
 4. the turning and the correction model are settings the model accepts.
 
 Each finding is one line, ``field <path>: <why>``, the path as the schema validator names it.
@@ -25,6 +27,7 @@ Each finding is one line, ``field <path>: <why>``, the path as the schema valida
 
 from __future__ import annotations
 
+import datetime as dt
 import math
 import sys
 from fractions import Fraction
@@ -106,7 +109,12 @@ def overflow(document: Any) -> str | None:
 def registry_error(document: dict[str, Any]) -> str | None:
     """The first field of a schema-valid ``document`` that the registry or the model refuses
     (findings 2 to 4 of the module docstring), as ``field <path>: ...``; ``None`` if none."""
-    return _names(document["solve"]) or _fractions(document["front"]) or _settings(document)
+    return (
+        _names(document["solve"])
+        or _times(document["solve"])
+        or _fractions(document["front"])
+        or _settings(document)
+    )
 
 
 def _names(solve: dict[str, Any]) -> str | None:
@@ -157,6 +165,18 @@ def _takes(problem: int, method: str, objective: str) -> dict[str, tuple[Any, ..
             else:
                 takes[key] = tuple(dict.fromkeys([*(takes.get(key) or ()), *allowed]))
     return takes
+
+
+def _times(solve: dict[str, Any]) -> str | None:
+    # The schema's "date-time" format is only checked where an optional package is installed.
+    for key in ("started", "finished"):
+        try:
+            stamp = dt.datetime.fromisoformat(solve[key])
+        except ValueError:
+            stamp = None
+        if stamp is None or stamp.tzinfo is None:
+            return f"field solve.{key}: {solve[key]!r} is not an ISO 8601 time with its offset"
+    return None
 
 
 def _fractions(front: list[dict[str, Any]]) -> str | None:

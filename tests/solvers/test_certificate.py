@@ -242,6 +242,8 @@ def test_every_enum_and_every_closed_object_refuses_what_it_does_not_list(docume
          "field solve.options.start: label takes greedy, none, astar, ga, not 'label'"),
         (lambda d: d["solve"]["options"].__setitem__("start", "nonsense"),
          "field solve.options.start: expected one of none, greedy, label, astar, ga, got "),
+        (lambda d: d["solve"].__setitem__("started", "yesterday"),
+         "field solve.started: 'yesterday' is not an ISO 8601 time with its offset"),
         (lambda d: d["instance"].__setitem__("turning", {"radius": 200.0, "heading_at_a": None,
                                                         "model": "paper"}),
          "field instance.turning: Problem 1 takes no turning settings"),
