@@ -47,7 +47,7 @@ from .registry import (
     objectives_of,
     options_of,
 )
-from .status import Status
+from .status import Status, point_status
 
 NOT_RECORDED = ("progress", "on_generation")
 """Options that are callables: how a run reports, not what it solves."""
@@ -80,6 +80,7 @@ def schema_enums() -> dict[str, list[Any]]:
         "solve.problem": sorted({m.problem for m in METHODS}),
         "solve.options": list(recorded_options()),
         "status": [s.value for s in Status],
+        "front[].status": [point_status(True).value, point_status(False).value],
         "front[].proved_by[]": list(dict.fromkeys(m.name for m in METHODS if m.exact)),
         "instance.turning.model": list(MODELS),
     }

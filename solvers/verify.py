@@ -42,7 +42,14 @@ from .registry import CERTIFIERS, OBJECTIVES, options_of
 from .status import Status
 from .tolerance import same_length
 from .verdict import RESOLVE_HINT, Verdict
-from .verify_claims import answer_failures, form, fraction, open_claims, prover_failures
+from .verify_claims import (
+    answer_failures,
+    form,
+    fraction,
+    open_claims,
+    prover_failures,
+    status_failures,
+)
 
 FRONTS = tuple(o.name for o in OBJECTIVES.values() if o.answer == "front")
 """The objectives whose answer is a (corrections, length) Pareto front."""
@@ -106,7 +113,8 @@ def verify(
         verdict.checked.append(f"feasibility of every path: {flown if count else 'no path'}")
     failed = len(verdict.failures)
     _front(document, verdict)
-    verdict.failures += answer_failures(document) + prover_failures(document)
+    verdict.failures += answer_failures(document) + status_failures(document)
+    verdict.failures += prover_failures(document)
     if len(verdict.failures) == failed:
         verdict.checked.append(f"the answer's form: {form(document)}")
     claims = open_claims(document)

@@ -7,6 +7,8 @@ which of its claims only a second search can prove.
 - A trade-off (``tradeoff``): no point dominates another in (probability, corrections, length),
   the probabilities compared as their exact fractions.
 - Every other objective, a heuristic's label among them: one point at most.
+- The status is one its front allows: ``optimal`` and ``feasible`` only with a path,
+  ``not_found`` only without.
 - Every prover a point names is a method the solve ran: the method itself if it is exact, the
   two certifiers of ``certify``, none for a heuristic.
 
@@ -45,6 +47,18 @@ def answer_failures(document: dict[str, Any]) -> list[str]:
                     f"and p = {pb} is dominated by {a['corrections']}, {a['length']!r} m, "
                     f"p = {pa}"
                 ]
+    return []
+
+
+def status_failures(document: dict[str, Any]) -> list[str]:
+    """Where the status is not the one its front allows
+    (:func:`~uavplan.solvers.status.solve_status`: ``optimal`` and ``feasible`` only with a
+    path, ``not_found`` only without)."""
+    status, front = document["status"], document["front"]
+    if status in (Status.OPTIMAL.value, Status.FEASIBLE.value) and not front:
+        return [f"status: {status}, yet the front holds no path"]
+    if status == Status.NOT_FOUND.value and front:
+        return [f"status: {status}, yet the front holds a path"]
     return []
 
 
@@ -109,4 +123,11 @@ def fraction(point: dict[str, Any]) -> Fraction | None:
     return None if text is None else Fraction(text)
 
 
-__all__ = ["answer_failures", "form", "fraction", "open_claims", "prover_failures"]
+__all__ = [
+    "answer_failures",
+    "form",
+    "fraction",
+    "open_claims",
+    "prover_failures",
+    "status_failures",
+]

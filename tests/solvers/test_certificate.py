@@ -177,7 +177,6 @@ def test_the_schemas_names_are_the_registrys():
     options = expected.pop("solve.options")
     for field, values in expected.items():
         assert ours[field] == values, field
-    assert ours["front[].status"] == ours["status"]
     listed = schema()["properties"]["solve"]["properties"]["options"]["properties"]
     assert set(listed) == set(options)
 

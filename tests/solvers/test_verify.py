@@ -53,10 +53,14 @@ def test_an_honest_certificate_holds_and_so_does_its_resolve(doc):
          "front point 1 (12 corrections): optimal, yet no method"),
         (lambda d: d.__setitem__("status", "infeasible"),
          "status: infeasible, yet the front holds a path"),
+        (lambda d: d.__setitem__("status", "not_found"),
+         "status: not_found, yet the front holds a path"),
+        (lambda d: d.__setitem__("front", []), "status: optimal, yet the front holds no path"),
     ],
 )  # fmt: skip
 def test_each_tampered_claim_is_a_named_failure(doc, tamper, failure):
-    """A changed path, parameter, length, waypoint, count, bound, prover or status fails."""
+    """A changed path, parameter, length, waypoint, count, bound, prover or status, or a
+    status its front does not allow, fails."""
     bad = copy.deepcopy(doc)
     tamper(bad)
     verdict = verify(bad)
