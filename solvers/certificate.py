@@ -2,7 +2,8 @@
 
 A certificate holds everything needed to re-check a solve without the package that made it.
 The schema is ``certificate.schema.json`` beside this module (:data:`SCHEMA_PATH`); every
-document :func:`certificate_of` builds is validated against it before it is written.
+document :func:`certificate_of` builds is checked as :func:`read_certificate` checks one
+(:func:`check_document`: the schema, and what it cannot say) before it is written.
 
 - ``instance``: the name; ``source`` (a bundled name or the file's path, as given);
   ``sha256``, the digest of the instance's canonical text (:func:`instance_digest`: the
@@ -106,7 +107,8 @@ def certificate_of(
     Returns
     -------
     dict
-        A JSON-ready document, valid under :data:`SCHEMA_PATH`.
+        A JSON-ready document, valid under :data:`SCHEMA_PATH` and every check of
+        :func:`check_document`.
     """
     from uavplan.versions import installed_versions  # the public face lists the solvers
 
@@ -133,7 +135,7 @@ def certificate_of(
         "front": [_point(result, p) for p in result.front],
     }
     document = _plain(document)
-    validate(document, "certificate")
+    check_document(document, "certificate")  # what verify would refuse is never written
     return document
 
 

@@ -261,3 +261,34 @@ def test_a_resolve_stopped_before_its_proof_leaves_the_claim_not_checked(milp_fr
     assert verdict.summary().endswith(
         "certificate: every checked claim holds; not checked: optimality"
     )
+
+
+def test_points_proved_by_a_stopped_solve_are_re_proved_one_by_one(tmp_path):
+    """A certify run that only label-setting finished is recorded as label's, with certify's
+    options and status time_limit: it is read, its proved points are listed as not checked,
+    and --resolve re-proves them, or refutes a longer path claimed optimal among them."""
+    from tampered import longer, point_of
+
+    from helpers import random_instance
+
+    inst = random_instance(5, n=40)
+    path = tmp_path / "c.json"
+    uavplan.solve(inst, method="certify", certificate=path)
+    doc = read_certificate(path)
+    assert doc["solve"]["backend"] == "highs"
+    doc["solve"]["method"], doc["status"] = "label", "time_limit"
+    for p in doc["front"]:
+        p["proved_by"] = ["label"]
+    verdict = verify(doc, inst)
+    assert verdict.holds and verdict.unchecked == [
+        "optimality (of the points with 2, 3 corrections): not re-proved (run with --resolve)"
+    ]
+    verdict = verify(doc, inst, resolve=True)
+    assert verdict.complete, verdict.summary()
+    assert verdict.checked[-1] == (
+        "optimality (of the points with 2, 3 corrections): re-proved by milp, the same answer"
+    )
+    before, last = doc["front"]
+    doc["front"][-1] = point_of(inst, longer(inst, last["path"], before["length"]), "label")
+    verdict = verify(doc, inst, resolve=True)
+    assert len(verdict.failures) == 1 and "the points claimed optimal" in verdict.failures[0]
