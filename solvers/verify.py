@@ -23,8 +23,9 @@ from the certificate's ``source`` with the certificate's parameters) and checks 
 Steps 1 to 3 prove what the certificate shows: its paths, their values and their order. What
 it claims beyond them -- that no path is missing or shorter (optimal), that none exists
 (infeasible) -- only a second search can prove, so without ``resolve`` the verdict lists those
-claims as not checked (:attr:`Verdict.unchecked`), and its last line never says "every claim
-holds" while one is. Each failed claim is one sentence naming the point and the field.
+claims as not checked (:attr:`~uavplan.solvers.verdict.Verdict.unchecked`), and its last line
+never says "every claim holds" while one is. Each failed claim is one sentence naming the
+point and the field.
 """
 
 from __future__ import annotations

@@ -6,9 +6,11 @@ Two families, drawn from a real certificate so that nothing is written by hand t
   field (its value replaced by ``"bogus"``) and one per object that admits no other key (a key
   ``"unexpected"`` added), at every nesting level the document has, each with the field the
   refusal must name. A field or an object added to the schema is covered without a new test.
-- :data:`CLAIMS`: a claim made false while every path stays feasible (the front reversed, a
-  point removed, a dominated point added, a longer path claimed optimal, infeasibility claimed),
-  each with what ``verify`` must answer without and with ``resolve``.
+- :data:`CLAIMS`: a claim of a MILP certificate made false while every path stays feasible
+  (the front reversed, a point removed, a dominated point added, a longer path claimed
+  optimal, infeasibility claimed, a prover that did not run), each with the exit code and the
+  words ``verify`` must answer without and with ``resolve`` (which re-solves by
+  label-setting).
 """
 
 from __future__ import annotations
