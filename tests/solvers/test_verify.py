@@ -292,3 +292,41 @@ def test_points_proved_by_a_stopped_solve_are_re_proved_one_by_one(tmp_path):
     doc["front"][-1] = point_of(inst, longer(inst, last["path"], before["length"]), "label")
     verdict = verify(doc, inst, resolve=True)
     assert len(verdict.failures) == 1 and "the points claimed optimal" in verdict.failures[0]
+
+
+def _every_solve():
+    from uavplan.solvers import registry
+
+    for problem in registry.PROBLEMS:
+        for method in registry.methods(problem):
+            for objective in registry.objectives_of(problem, method) or (None,):
+                yield problem, method, objective
+
+
+@pytest.mark.parametrize(("problem", "method", "objective"), list(_every_solve()))
+def test_every_methods_certificate_is_read_back_and_every_claim_checked(
+    tmp_path, problem, method, objective
+):
+    """Each (problem, method, objective) of the registry writes a certificate that the
+    reader accepts, and that verify --resolve checks to the end: every claim checked, the
+    optimality of an exact answer re-proved."""
+    from uavplan.solvers import registry
+
+    from helpers import random_instance
+
+    options = {"problem": problem, "method": method}
+    if objective is not None:
+        options["objective"] = objective
+    if objective == "weighted" or method.startswith("ga"):
+        options["preference"] = 0.5
+    if method.startswith("ga"):
+        options.update(generations=5, population=10)
+    inst = random_instance(1, n=25)  # a two-point front in Problems 1 and 2
+    if problem == 3:
+        inst, options["reliability"] = case("tight", 3)
+    uavplan.solve(inst, certificate=tmp_path / "c.json", **options)
+    verdict = verify(read_certificate(tmp_path / "c.json"), inst, resolve=True)
+    assert verdict.complete, verdict.summary()
+    exact = method == registry.CERTIFY or registry.find(problem, method).exact
+    proved = [c for c in verdict.checked if "re-proved by" in c]
+    assert len(proved) == exact, verdict.checked
