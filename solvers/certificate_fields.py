@@ -35,6 +35,7 @@ from typing import Any
 
 from ..model import Reliability, Turning
 from ..model.turning import MODELS
+from ..versions import LIBRARIES
 from .options import BACKEND_NAMES, FORMULATION_NAMES, OPTIONS
 from .registry import (
     CERTIFIERS,
@@ -70,7 +71,8 @@ def reported_objectives() -> tuple[str, ...]:
 
 
 def schema_enums() -> dict[str, list[Any]]:
-    """What each enum of the schema must list, by the field's path in the schema."""
+    """What each enum of the schema must list, by the field's path in the schema (for
+    ``solve.options`` and ``software``: the keys the object may hold)."""
     every = [n for p in sorted({m.problem for m in METHODS}) for n in methods(p)]
     return {
         "solve.method": list(dict.fromkeys(every)),
@@ -83,6 +85,7 @@ def schema_enums() -> dict[str, list[Any]]:
         "front[].status": [point_status(True).value, point_status(False).value],
         "front[].proved_by[]": list(dict.fromkeys(m.name for m in METHODS if m.exact)),
         "instance.turning.model": list(MODELS),
+        "software": ["uavplan", "python", "platform", *LIBRARIES],
     }
 
 

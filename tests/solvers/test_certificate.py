@@ -167,18 +167,19 @@ def test_turning_from_dict_keeps_a_recorded_heading_bit_for_bit():
 
 def test_the_schemas_names_are_the_registrys():
     """Every enum of the schema lists the registry's names (methods, objectives, backends,
-    formulations, statuses, provers, turning models) and its options are the registry's, so
-    that neither can change without the other."""
+    formulations, statuses, provers, turning models), and its options and software the
+    registry's and the version report's, so that neither can change without the other."""
     from tampered import enums, schema
 
     from uavplan.solvers.certificate_fields import schema_enums
 
     ours, expected = enums(), schema_enums()
-    options = expected.pop("solve.options")
+    options, software = expected.pop("solve.options"), expected.pop("software")
     for field, values in expected.items():
         assert ours[field] == values, field
     listed = schema()["properties"]["solve"]["properties"]["options"]["properties"]
     assert set(listed) == set(options)
+    assert list(schema()["properties"]["software"]["properties"]) == software
 
 
 @pytest.fixture(scope="module")

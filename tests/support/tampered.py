@@ -30,9 +30,6 @@ BOGUS = "bogus"
 UNEXPECTED = "unexpected"
 """The key no object of the schema lists."""
 
-OPEN = ("software",)
-"""Objects whose keys are open by design (a version per installed solver)."""
-
 
 @dataclass(frozen=True)
 class Malformed:
@@ -94,13 +91,11 @@ def _walk(root: dict, node: dict, value: Any, path: list[str | int]) -> Iterator
         yield Malformed(f"{shown or 'the document'} = {BOGUS!r}", shown, _setter(path, BOGUS))
     if isinstance(value, dict):
         if node.get("additionalProperties") is False or "properties" in node:
-            if not (path and path[-1] in OPEN):
-                key = [*path, UNEXPECTED]
-                yield Malformed(
-                    f"{shown or 'the document'} + {UNEXPECTED!r}",
-                    shown or "(the document)",
-                    _setter(key, 1),
-                )
+            yield Malformed(
+                f"{shown or 'the document'} + {UNEXPECTED!r}",
+                shown or "(the document)",
+                _setter([*path, UNEXPECTED], 1),
+            )
         for key, sub in value.items():
             schema_of = node.get("properties", {}).get(key)
             if schema_of is not None:
@@ -257,7 +252,6 @@ CLAIMS = [
 __all__ = [
     "BOGUS",
     "CLAIMS",
-    "OPEN",
     "UNEXPECTED",
     "Claim",
     "Expected",
