@@ -2,7 +2,8 @@
 
 A certificate holds everything needed to re-check a solve without the package that made it.
 The schema is ``certificate.schema.json`` beside this module (:data:`SCHEMA_PATH`); every
-document :func:`certificate_of` builds is validated against it before it is written.
+document :func:`certificate_of` builds is checked as :func:`read_certificate` checks one
+(:func:`check_document`: the schema, and what it cannot say) before it is written.
 
 - ``instance``: the name; ``source`` (a bundled name or the file's path, as given);
   ``sha256``, the digest of the instance's canonical text (:func:`instance_digest`: the
@@ -42,6 +43,7 @@ from ..model.files import atomic_path
 from ..model.own_format import own_text
 from ..model.strict_json import finite
 from ..model.zones import as_zones, zone_to_dict
+from .certificate_fields import NOT_RECORDED, overflow, registry_error
 from .result import Result
 from .task import Task
 
@@ -49,9 +51,6 @@ FORMAT = "uavplan-certificate"
 FORMAT_VERSION = 1
 SCHEMA_PATH = Path(__file__).with_name("certificate.schema.json")
 """The JSON Schema (draft 2020-12) every certificate is valid under."""
-
-_NOT_RECORDED = ("progress", "on_generation")
-"""Options that are callables: how a run reports, not what it solves."""
 
 
 class CertificateError(ValueError):
@@ -108,11 +107,12 @@ def certificate_of(
     Returns
     -------
     dict
-        A JSON-ready document, valid under :data:`SCHEMA_PATH`.
+        A JSON-ready document, valid under :data:`SCHEMA_PATH` and every check of
+        :func:`check_document`.
     """
     from uavplan.versions import installed_versions  # the public face lists the solvers
 
-    options = {k: _plain(v) for k, v in task.options.items() if k not in _NOT_RECORDED}
+    options = {k: _plain(v) for k, v in task.options.items() if k not in NOT_RECORDED}
     document: dict[str, Any] = {
         "format": FORMAT,
         "format_version": FORMAT_VERSION,
@@ -135,7 +135,7 @@ def certificate_of(
         "front": [_point(result, p) for p in result.front],
     }
     document = _plain(document)
-    validate(document, "certificate")
+    check_document(document, "certificate")  # what verify would refuse is never written
     return document
 
 
@@ -147,12 +147,12 @@ def write_certificate(document: Mapping[str, Any], path: str | os.PathLike[str])
 
 
 def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """The certificate in ``path``, validated against the schema.
+    """The certificate in ``path``, every field validated (:func:`check_document`).
 
     Raises
     ------
     CertificateError
-        If the file cannot be read, is not strict JSON, or breaks the schema (the message
+        If the file cannot be read, is not strict JSON, or a field is refused (the message
         names the field).
     """
     label = os.fspath(path)
@@ -165,9 +165,30 @@ def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
         document = json.loads(text, parse_constant=_no_constant)
     except ValueError as exc:
         raise CertificateError(f"{label}: not a JSON document ({exc})") from None
-    validate(document, label)
-    _zones_valid(document, label)
+    check_document(document, label)
     return document  # type: ignore[no-any-return]
+
+
+def check_document(document: object, label: str) -> None:
+    """Refuse a document that is no certificate, naming the first field refused: a number no
+    double holds, then the schema, then what the schema cannot say (the problem's methods,
+    each method's objectives and options, the fractions, the settings: :mod:`.certificate_fields`)
+    and the zones.
+
+    Raises
+    ------
+    CertificateError
+        ``"<label>: field <path>: <why>"``.
+    """
+    why = overflow(document)
+    if why is not None:
+        raise CertificateError(f"{label}: {why}")
+    validate(document, label)
+    assert isinstance(document, dict)
+    why = registry_error(document)
+    if why is not None:
+        raise CertificateError(f"{label}: {why}")
+    _zones_valid(document, label)
 
 
 def _zones_valid(document: dict[str, Any], label: str) -> None:
@@ -267,6 +288,7 @@ __all__ = [
     "SCHEMA_PATH",
     "CertificateError",
     "certificate_of",
+    "check_document",
     "file_digest",
     "instance_digest",
     "now",
