@@ -3,9 +3,12 @@
 For a (problem, objective) the registry names two exact methods
 (:data:`~uavplan.solvers.registry.CERTIFIERS`); :func:`certify` runs the first, then the second
 with the time that is left, and compares their answers with one rule (:func:`agree`): the same
-status, and point for point the same number of corrections, lengths equal to the package's
-tolerance (:func:`~uavplan.solvers.result.same_length`) and, in Problem 3, the same exact
-probability.
+status, and the same front under the package's one definition of a front
+(:func:`~uavplan.solvers.front_order.same_front`): the same fewest corrections and, in Problem
+3, the same exact probabilities, and at every point of either answer the same shortest length
+to the package's tolerance (:func:`~uavplan.solvers.tolerance.same_length`). A difference
+below the tolerance (a path a few ulps shorter through one more correction, which one method
+keeps and the other does not) is never a disagreement.
 
 * Both finished and agree: the answer, ``method="certify"``, proved by both.
 * Both finished and disagree: :class:`CertificationError` -- one of them has a bug.
@@ -24,8 +27,9 @@ from fractions import Fraction
 from typing import Any
 
 from ..model import Instance
+from .front_order import same_front
 from .registry import certifiers
-from .result import FrontPoint, Result, same_length
+from .result import FrontPoint, Result
 from .status import Status, Stop, solve_status
 from .task import Task
 
@@ -96,11 +100,9 @@ def agree(a: Result, b: Result) -> bool:
 def same_values(
     va: list[tuple[int, float, Fraction | None]], vb: list[tuple[int, float, Fraction | None]]
 ) -> bool:
-    """Whether two fronts' :func:`values` agree: corrections and probabilities exactly,
-    lengths to the package's tolerance."""
-    return len(va) == len(vb) and all(
-        ka == kb and same_length(la, lb) and pa == pb for (ka, la, pa), (kb, lb, pb) in zip(va, vb)
-    )
+    """Whether two fronts' :func:`values` agree: the same front to the package's tolerance
+    (:func:`~uavplan.solvers.front_order.same_front`)."""
+    return same_front(va, vb)
 
 
 def combine(task: Task, a: Result, b: Result, runtime: float) -> Result:

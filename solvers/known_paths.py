@@ -11,6 +11,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from .front_order import front_of
+
 Point = tuple[int, float, list[int]]
 """``(corrections, length, rows)``: a path and its two objectives."""
 
@@ -52,11 +54,6 @@ class KnownPaths:
 
 
 def pareto_points(points: Sequence[Point]) -> list[Point]:
-    """The points each strictly shorter than every point with fewer corrections."""
-    front: list[Point] = []
-    for p in sorted(points, key=lambda p: (p[0], p[1])):
-        if not front or p[1] < front[-1][1]:
-            if front and front[-1][0] == p[0]:
-                continue
-            front.append(p)
-    return front
+    """The front of ``points``: each strictly shorter, by more than the package's length
+    tolerance, than every point with fewer corrections (:mod:`.front_order`)."""
+    return front_of(points, lambda p: (p[0], p[1], None))

@@ -4,8 +4,10 @@ Drivers
     * ``pareto`` -- the ε-constraint method: :math:`k_{min}` = fewest corrections,
       :math:`L^*` = shortest length at any count, then for :math:`k = k_{min}, k_{min}+1, \dots`
       the shortest path with at most k corrections, until it reaches :math:`L^*`; a k whose
-      length does not beat k - 1 is not a front point. With :data:`SHORTEST_FIRST` off (the
-      default), :math:`L^*` waits for the sweep's first stall, a k whose length equals k - 1's:
+      length is not strictly shorter than the last front point's (by more than the length
+      tolerance, :mod:`uavplan.solvers.front_order`) is not a front point. With
+      :data:`SHORTEST_FIRST` off (the default), :math:`L^*` waits for the sweep's first
+      stall, a k whose length is no such improvement:
       the shortest-length solve then starts from the sweep's incumbents, and against the last
       front point as a cutoff its arc elimination leaves few arcs (200 km instance, arc-pair:
       37 of 128 749 arcs, against 2 787 with the greedy path's cutoff). If it finds a shorter
@@ -42,7 +44,7 @@ from .milp_run import CORRECTIONS, LENGTH, MilpRun
 from .result import FrontPoint, Result
 from .status import Status, point_status
 from .task import Task
-from .tolerance import same_length
+from .tolerance import same_length, strictly_shorter
 
 SHORTEST_FIRST = False
 """Whether ``pareto`` solves the shortest length before the sweep (the order before) rather
@@ -296,11 +298,12 @@ def _step(
 
     Return the result that ends the front (the time limit stopped the solve: ``p`` is kept,
     unproved, if shorter than the last point) or ``None``, and whether a proved point was
-    added (``p`` is strictly shorter than the last point: else k adds no front point).
+    added (``p`` is strictly shorter than the last point, by more than the length tolerance:
+    else k adds no front point, :mod:`.front_order`).
     """
     if status is not Status.OPTIMAL:
         fp = drive.point(p, False, bound)
-        if not points or fp.length < points[-1].length:
+        if not points or strictly_shorter(fp.length, points[-1].length):
             points.append(fp)
         reason = (
             f"time limit reached in the ε-constraint sweep at {k} corrections; the points "
@@ -308,9 +311,7 @@ def _step(
         )
         return drive.done(points, Status.TIME_LIMIT, reason), False
     fp = drive.point(p, True, bound)
-    better = not points or (
-        fp.length < points[-1].length and not same_length(fp.length, points[-1].length)
-    )
+    better = not points or strictly_shorter(fp.length, points[-1].length)
     if better:
         points.append(fp)
     return None, better

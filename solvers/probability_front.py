@@ -14,8 +14,10 @@ Objectives
     budgets).
 
     ``tradeoff``: every non-dominated (probability, corrections, length) value over the paths
-    with at most K corrections; by default K is the cheapest probability-1 budget, so the
-    front runs from the fewest possible corrections to certainty. Same two methods.
+    with at most K corrections, a length dominated unless shorter by more than the package's
+    tolerance (:mod:`uavplan.solvers.front_order`); by default K is the cheapest
+    probability-1 budget, so the front runs from the fewest possible corrections to
+    certainty. Same two methods.
 """
 
 from __future__ import annotations
@@ -26,9 +28,10 @@ from typing import Any
 from ..model import Instance
 from .budget_listing import enumerate_budget
 from .certain_front import certain_reason
+from .front_order import front_of
 from .outcome_labels import outcome_labels
 from .outcome_search import branch_and_bound
-from .probability_goal import SearchResult
+from .probability_goal import Found, SearchResult
 from .probability_result import Answer
 from .result import Result
 from .status import Stop
@@ -71,11 +74,12 @@ def run(instance: Instance, task: Task) -> Result:
         raw = enumerate_budget(instance, rel, budget, goal=goal, time_limit=task.time_limit)
     task.say(f"{task.method}: {raw.stats.nodes} nodes in {raw.stats.seconds:.2f} s")
     answer.stats.update(_search_stats(raw))
+    found = _front(raw.points) if goal == "front" else raw.points
     front = [
         answer.point(
             f, raw.complete, probability_bound=f.probability if raw.complete else raw.bound
         )
-        for f in raw.points
+        for f in found
     ]
     return answer.result(front, raw.stop, raw.reason)
 
@@ -109,12 +113,19 @@ def _certain(answer: Answer) -> Result:
     answer.stats.update(nodes=raw.stats.nodes, pruned=raw.stats.pruned, seconds=raw.stats.seconds)
     front = [
         answer.point(f, raw.complete, probability_bound=Fraction(1), lower_bound=True)
-        for f in sorted(raw.points, key=lambda f: f.corrections)
+        for f in _front(raw.points)
     ]
     reason = raw.reason
     if raw.complete and not front:
         reason = certain_reason(answer.reliability, task["budget"])
     return answer.result(front, raw.stop, reason)
+
+
+def _front(points: list[Found]) -> list[Found]:
+    """The front of a search's points under the package's one definition
+    (:mod:`.front_order`): the searches keep every exactly non-dominated point, and a point
+    a few ulps shorter but with one more correction or less probability is none."""
+    return front_of(points, lambda f: (f.corrections, f.length, f.probability))
 
 
 def _search_stats(raw: SearchResult) -> dict[str, Any]:

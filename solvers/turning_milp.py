@@ -73,7 +73,7 @@ from .milp_run import LENGTH, enters_zone, within_margin
 from .result import Result
 from .status import Status, Stop
 from .task import Task
-from .tolerance import length_tolerance
+from .tolerance import length_tolerance, strictly_shorter
 from .turning_front import (
     Relaxation,
     TurningFront,
@@ -286,7 +286,7 @@ def _sweep(
             + ("nothing flies" if math.isinf(best_k) else f"{best_k:.4f} m")
             + f" ({len(run.examined)} sequences examined, {run.solves} MILP solves)"
         )
-        if math.isinf(overall) or best_k - overall <= length_tolerance(overall):
+        if math.isinf(overall) or not strictly_shorter(overall, best_k):
             break
         k += 1
         stop, why = run.run(float(k), within(k))

@@ -11,11 +11,14 @@ from the certificate's ``source`` with the certificate's parameters) and checks 
    and correction model: the path is feasible; the corrections, the length, the probability
    and its exact fraction, and every waypoint are the checker's own, to the last bit; the gap
    is ``(length - bound) / length``; an optimal point's bound does not exceed its length;
-3. the front itself: corrections strictly increasing and lengths strictly decreasing (for the
-   ``pareto`` and ``prob1`` fronts), and a status that says optimal only if every point is;
+3. the front itself: corrections strictly increasing and each length strictly shorter than
+   the one before, by more than the package's length tolerance (for the ``pareto`` and
+   ``prob1`` fronts; :mod:`uavplan.solvers.front_order`), and a status that says optimal
+   only if every point is;
 4. with ``resolve``, the same question solved again by another exact method (the certifier of
    the objective that did not make the certificate, or label-setting's partner), whose front
-   must have the same corrections, lengths (to the package's tolerance) and probabilities.
+   must be the same front as ``certify`` compares them (the same corrections and
+   probabilities, lengths to the package's tolerance: :func:`.front_order.same_front`).
 
 Each failed claim is one sentence naming the point and the field.
 """
@@ -34,7 +37,7 @@ from .certificate import CertificateError, file_digest, instance_digest
 from .certify import same_values, values
 from .registry import CERTIFIERS, options_of
 from .status import Status
-from .tolerance import same_length
+from .tolerance import same_length, strictly_shorter
 
 FRONTS = ("pareto", "prob1")
 """The objectives whose answer is a (corrections, length) Pareto front."""
@@ -292,7 +295,8 @@ def _front(document: dict[str, Any], verdict: Verdict) -> None:
     objective = document["solve"]["objective"]
     if objective in FRONTS:
         for a, b in zip(front, front[1:]):
-            if not (a["corrections"] < b["corrections"] and a["length"] > b["length"]):
+            shorter = strictly_shorter(b["length"], a["length"])
+            if not (a["corrections"] < b["corrections"] and shorter):
                 verdict.failures.append(
                     f"front: the point with {b['corrections']} corrections and "
                     f"{b['length']!r} m does not improve on {a['corrections']}, {a['length']!r} m"

@@ -20,6 +20,7 @@ from uavplan.library.fronts import (
 )
 from uavplan.solvers import CertificationError
 from uavplan.solvers.certificate import instance_digest
+from uavplan.solvers.front_order import is_front
 
 SMALL = [
     "p2-0025km-d061-v50-u25-z000-s1",
@@ -56,6 +57,14 @@ def test_every_instance_has_its_three_stored_fronts_and_nothing_else():
     for f in stored().values():
         assert f.points and f.version and f.proved_by[0] == "label"
         assert [p.corrections for p in f.points] == sorted({p.corrections for p in f.points})
+
+
+def test_every_stored_front_is_a_front_by_the_one_definition():
+    """Each stored point is shorter than the one before by more than the length tolerance:
+    the table holds no point that rounding alone puts on a front."""
+    for key, f in stored().items():
+        values = [(p.corrections, p.length, None) for p in f.points]
+        assert is_front(values), key
 
 
 def test_the_provers_follow_the_size_rule():

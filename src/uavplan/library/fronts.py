@@ -35,8 +35,9 @@ from importlib import resources
 
 from .. import __version__
 from ..model import Instance
-from ..solvers import CertificationError, Status, same_length, solve
+from ..solvers import CertificationError, Status, solve
 from ..solvers.certificate import instance_digest
+from ..solvers.front_order import same_front
 from .catalogue import Definition, LibraryError, definition, definitions
 
 FRONTS = "fronts.csv"
@@ -246,9 +247,10 @@ def front(name: str, problem: int = 1) -> StoredFront:
 def differences(old: Iterable[StoredFront], new: Iterable[StoredFront]) -> list[str]:
     """What differs between two sets of fronts, one line each (empty: the same).
 
-    Instances and their digests, the methods that proved each front, and every point's
-    corrections must be equal, and lengths equal to the package's tolerance
-    (:func:`~uavplan.solvers.same_length`). The version and, between points of the same
+    Instances and their digests, the methods that proved each front must be equal, and the
+    fronts the same under the package's one definition of a front, as ``certify`` compares
+    two methods' (:func:`~uavplan.solvers.front_order.same_front`: the same corrections,
+    lengths equal to the package's tolerance). The version and, between points of the same
     length, the path are not compared: a tie may be broken another way.
     """
     a = {(f.instance, f.problem): f for f in old}
@@ -264,10 +266,9 @@ def differences(old: Iterable[StoredFront], new: Iterable[StoredFront]) -> list[
             out.append(f"{at}: proved by {'+'.join(fb.proved_by)}, stored {'+'.join(fa.proved_by)}")
         old_points = [(p.corrections, p.length) for p in fa.points]
         new_points = [(p.corrections, p.length) for p in fb.points]
-        same = len(old_points) == len(new_points) and all(
-            ka == kb and same_length(la, lb) for (ka, la), (kb, lb) in zip(old_points, new_points)
-        )
-        if not same:
+        if not same_front(
+            [(k, L, None) for k, L in old_points], [(k, L, None) for k, L in new_points]
+        ):
             out.append(f"{at}: front {_shown(new_points)}, stored {_shown(old_points)}")
     return out
 
