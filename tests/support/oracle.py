@@ -1,9 +1,11 @@
 """The one brute-force oracle of the suite: every path, checked by the checker, no bounds.
 
 Exact methods are tested against it on instances small enough to list every elementary path.
-It uses nothing of the solvers: a depth-first listing over every point (not the candidate
-arcs), a prefix kept iff the checker accepts each of its arrivals, and the checker's verdict,
-length and exact probability (by enumerating every outcome) for each complete path.
+It uses nothing of the solvers but the length order every front is defined by
+(:func:`~uavplan.solvers.tolerance.strictly_shorter`): a depth-first listing over every point
+(not the candidate arcs), a prefix kept iff the checker accepts each of its arrivals, and the
+checker's verdict, length and exact probability (by enumerating every outcome) for each
+complete path.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import math
 from fractions import Fraction
 
 from uavplan.model import CheckReport, Instance, Reliability, Turning, check, enumerate_outcomes
+from uavplan.solvers.tolerance import strictly_shorter
 
 
 def _arrivals_ok(report: CheckReport) -> bool:
@@ -38,11 +41,11 @@ def every_path(instance: Instance, turning: Turning | None = None) -> list[Check
 
 
 def pareto(values: list[tuple[int, float]]) -> list[tuple[int, float]]:
-    """The (corrections, length) front: each point strictly shorter than every point with
-    fewer corrections."""
+    """The (corrections, length) front: each point strictly shorter, by more than the
+    package's length tolerance, than every point with fewer corrections."""
     front, shortest = [], math.inf
     for k, length in sorted(values):
-        if length < shortest:
+        if strictly_shorter(length, shortest):
             front.append((k, length))
             shortest = length
     return front
@@ -77,10 +80,14 @@ def most_probable(
 def tradeoff(
     values: list[tuple[Fraction, int, float]], budget: int
 ) -> list[tuple[Fraction, int, float]]:
-    """Every non-dominated (probability, corrections, length) within ``budget``."""
-    inside = [v for v in values if v[1] <= budget]
-
-    def dominated(a: tuple[Fraction, int, float]) -> bool:
-        return any(b[0] >= a[0] and b[1] <= a[1] and b[2] <= a[2] and b != a for b in inside)
-
-    return sorted({v for v in inside if not dominated(v)}, key=lambda v: (v[1], -v[0], v[2]))
+    """Every non-dominated (probability, corrections, length) within ``budget``: in order of
+    (corrections, -probability, length), each kept iff strictly shorter, by more than the
+    package's length tolerance, than every kept one of at most its corrections and at least
+    its probability."""
+    kept: list[tuple[Fraction, int, float]] = []
+    for v in sorted(set(values), key=lambda v: (v[1], -v[0], v[2])):
+        if v[1] <= budget and all(
+            strictly_shorter(v[2], b[2]) for b in kept if b[0] >= v[0] and b[1] <= v[1]
+        ):
+            kept.append(v)
+    return kept
