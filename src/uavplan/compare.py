@@ -30,6 +30,7 @@ from .model.option_error import OptionError
 from .solvers import CertificationError, FrontPoint, Result, eq14_weights, same_length, solve
 from .solvers.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
 from .solvers.registry import METHODS, options_of
+from .solvers.tolerance import strictly_shorter
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -66,7 +67,7 @@ def gaps(
             f"{front[0].corrections}"
         )
     exact = min(p.length for p in within)
-    if point.length < exact and not same_length(point.length, exact):
+    if strictly_shorter(point.length, exact):
         raise CertificationError(
             f"a heuristic path of {point.length} m with {point.corrections} corrections is "
             f"shorter than the exact optimum {exact} m"

@@ -47,6 +47,7 @@ from ..model import Instance, check
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
 from ..solvers.registry import options_of
+from ..solvers.tolerance import strictly_shorter
 from .catalogue import LibraryError, definition, definitions
 from .fronts import StoredFront, front
 
@@ -232,7 +233,7 @@ def measure(
             f"is feasible, but the certified front's fewest is "
             f"{stored.points[0].corrections if stored.points else 'none (infeasible)'}"
         )
-    if report.length < best and not same_length(report.length, best):
+    if strictly_shorter(report.length, best):
         raise CertificationError(
             f"{stored.instance}: Problem {problem}: a path of {report.length} m with "
             f"{report.corrections} corrections is shorter than the certified {best} m"
