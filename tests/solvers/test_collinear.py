@@ -9,8 +9,11 @@ import math
 import pytest
 
 from uavplan import solve
-from uavplan.model import Turning, default_reliability
+from uavplan.model import Turning, default_reliability, write_instance
+from uavplan.solvers import known_paths
+from uavplan.solvers.certificate import read_certificate
 from uavplan.solvers.tolerance import same_length
+from uavplan.solvers.verify import verify
 
 import oracle
 from collinear import collinear_instance
@@ -150,3 +153,30 @@ def test_problem_3_fronts_keep_no_point_that_rounding_makes_shorter(case):
         result = solve(inst, method, "max-probability", problem=3, reliability=rel, budget=budget)
         best = oracle.most_probable(outcomes, budget)
         assert_values(result, [best] if best is not None else [])
+
+
+def test_verify_refuses_a_front_point_that_rounding_alone_makes_shorter(tmp_path, monkeypatch):
+    """A certificate whose front keeps a route a few ulps shorter through one more correction
+    (as an order of lengths without tolerance would) fails verify's front check and its
+    re-solve; the certificate of the front under the definition holds."""
+    inst = instance_of(P1_CASES[0])
+    source = tmp_path / "collinear.csv"
+    write_instance(inst, source)
+    good, bad = tmp_path / "good.json", tmp_path / "bad.json"
+    solve(inst, "label", certificate=good, source=source)
+    assert verify(read_certificate(good), resolve=True).holds
+
+    def exact(points, value):
+        """The front without tolerance: each shorter double is a point."""
+        kept = exact_order([value(p)[:2] for p in points])
+        return [next(p for p in points if value(p)[:2] == v) for v in kept]
+
+    monkeypatch.setattr(known_paths, "front_of", exact)
+    solve(inst, "label", certificate=bad, source=source)
+    monkeypatch.undo()
+    doc = read_certificate(bad)
+    assert len(doc["front"]) > len(read_certificate(good)["front"])
+    verdict = verify(doc, resolve=True)
+    assert not verdict.holds
+    assert any(f.startswith("front: ") for f in verdict.failures), verdict.failures
+    assert any(f.startswith("re-solve by milp") for f in verdict.failures), verdict.failures
