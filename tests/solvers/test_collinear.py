@@ -30,15 +30,20 @@ P1_CASES: list[Case] = [
     (34, 1, 2, 0, True),
     (49, 2, 2, 0, False),
     (33, 2, 2, 0, True),
+    (4, 3, 1, 0, False),
+    (17, 3, 1, 0, True),
 ]
 """Problem 1 instances whose every-path listing holds a path a few ulps shorter than a front
-point through more corrections: on one leg and on a chain of two, with and without a zone."""
+point through more corrections: on one leg and on chains of two and three, with and without
+a zone."""
 
 P2_CASES: list[Case] = [
     (5, 2, 1, 1, False),
     (5, 2, 1, 1, True),
     (8, 1, 1, 0, False),
     (20, 1, 1, 1, True),
+    (32, 3, 1, 0, False),
+    (32, 3, 1, 0, True),
 ]
 """The same under the default turning (Problem 2)."""
 
@@ -47,6 +52,8 @@ P3_CASES: list[Case] = [
     (30, 1, 2, 1, True),
     (49, 2, 2, 0, False),
     (19, 2, 2, 0, True),
+    (10, 3, 1, 0, True),
+    (72, 3, 1, 0, False),
 ]
 """The same among the paths certain to arrive, half the points unreliable (Problem 3)."""
 
