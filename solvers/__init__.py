@@ -3,7 +3,8 @@
 * The pipeline and the table: :mod:`.pipeline` (``solve``), :mod:`.registry` (problems,
   methods, objectives, certifiers), :mod:`.options` (every option), :mod:`.certify` (two
   exact methods that must agree), :mod:`.gate` (the checker every path passes),
-  :mod:`.status`, :mod:`.result` (its JSON document: :mod:`.result_json`), :mod:`.tolerance`.
+  :mod:`.status`, :mod:`.result` (its JSON document: :mod:`.result_json`), :mod:`.tolerance`
+  and :mod:`.front_order` (the one order on lengths, and the one definition of a front).
 * Problem 1: label-setting (:mod:`.label_setting`, :mod:`.label_layers`, :mod:`.dominance`,
   :mod:`.known_paths`), the MILP (:mod:`.milp_run`, :mod:`.milp_drivers`, :mod:`.eq14`,
   :mod:`.backends`), :mod:`.model_export` (the MILP as an MPS or LP file) and

@@ -11,9 +11,10 @@ most its corrections and at least its probability. Hence:
   tolerance in length: when two lengths agree to the tolerance, the point with fewer
   corrections (or more probability) is the front's, whichever is a few ulps shorter.
 
-In Problems 1 and 2 the kept lengths strictly decrease, so each candidate is compared with
-the last point kept (being strictly shorter than it makes it strictly shorter than every
-earlier one, the tolerance growing with the length by less than the length does). Filtering
+In Problems 1 and 2 the kept lengths strictly decrease, and being strictly shorter than the
+last point kept is enough: it makes a candidate strictly shorter than every earlier one (the
+tolerance grows with the length by less than the length does), so the front's consecutive
+points are what ``verify`` checks. Filtering
 all candidates or only the exactly non-dominated ones gives the same front: a candidate that
 another dominates exactly is dropped by that one or by whatever dropped it.
 
@@ -23,9 +24,9 @@ among its points with at most that many corrections and at least that probabilit
 (:func:`~uavplan.solvers.tolerance.same_length`), and each is a front by the definition
 above. The fewest corrections and the exact probabilities must match; a length that differs
 by more than the tolerance, or a point that one front holds and the other cannot match, is a
-real disagreement. Two correct methods that sum lengths in different orders may keep
-different points only where a length gap is within rounding of the tolerance itself; their
-staircases then still agree, but for gaps within a few ulps of it.
+real disagreement. Only a gap between two lengths within a few ulps of the tolerance itself
+(not a gap of a few ulps) can make two correct methods, summing in different orders, keep
+different points with staircases more than the tolerance apart.
 """
 
 from __future__ import annotations
