@@ -12,13 +12,15 @@ from the certificate's ``source`` with the certificate's parameters) and checks 
    and its exact fraction, and every waypoint are the checker's own, to the last bit; the gap
    is ``(length - bound) / length``; an optimal point's bound does not exceed its length;
 3. the front itself, as the objective's answer is (:data:`~uavplan.solvers.registry.ANSWERS`):
-   corrections strictly increasing and lengths strictly decreasing for a Pareto front
-   (:data:`FRONTS`), no point dominating another in a trade-off, one point at most otherwise;
-   a status that says optimal only if every point is, and provers that are methods the solve
-   ran;
+   for a Pareto front (:data:`FRONTS`), corrections strictly increasing and each length
+   shorter than the one before by more than the package's length tolerance
+   (:mod:`uavplan.solvers.front_order`); in a trade-off, no point dominating another under
+   the same order; one point at most otherwise; a status that says optimal only if every
+   point is, and provers that are methods the solve ran;
 4. with ``resolve``, the same question solved again by another exact method (the certifier of
    the objective that did not make the certificate, or label-setting's partner), whose front
-   must have the same corrections, lengths (to the package's tolerance) and probabilities.
+   must be the same front as ``certify`` compares them (the same corrections and
+   probabilities, lengths to the package's tolerance: :func:`.front_order.same_front`).
 
 Steps 1 to 3 prove what the certificate shows: its paths, their values and their order. What
 it claims beyond them -- that no path is missing or shorter (optimal), that none exists
@@ -41,7 +43,7 @@ from .certificate import CertificateError, check_document, file_digest, instance
 from .certify import same_values, values
 from .registry import CERTIFIERS, OBJECTIVES, options_of
 from .status import Status
-from .tolerance import same_length
+from .tolerance import same_length, strictly_shorter
 from .verdict import RESOLVE_HINT, Verdict
 from .verify_claims import (
     answer_failures,
@@ -293,7 +295,8 @@ def _front(document: dict[str, Any], verdict: Verdict) -> None:
     objective = document["solve"]["objective"]
     if objective in FRONTS:
         for a, b in zip(front, front[1:]):
-            if not (a["corrections"] < b["corrections"] and a["length"] > b["length"]):
+            shorter = strictly_shorter(b["length"], a["length"])
+            if not (a["corrections"] < b["corrections"] and shorter):
                 verdict.failures.append(
                     f"front: the point with {b['corrections']} corrections and "
                     f"{b['length']!r} m does not improve on {a['corrections']}, {a['length']!r} m"

@@ -2,10 +2,12 @@
 (the objective's kind of answer, :data:`~uavplan.solvers.registry.ANSWERS`), its provers, and
 which of its claims only a second search can prove.
 
-- A Pareto front (``pareto``, ``prob1``): corrections strictly increasing and lengths strictly
-  decreasing (checked by :func:`uavplan.solvers.verify.verify` itself).
+- A Pareto front (``pareto``, ``prob1``): corrections strictly increasing and each length
+  shorter than the one before by more than the length tolerance (checked by
+  :func:`uavplan.solvers.verify.verify` itself; :mod:`uavplan.solvers.front_order`).
 - A trade-off (``tradeoff``): no point dominates another in (probability, corrections, length),
-  the probabilities compared as their exact fractions.
+  the probabilities compared as their exact fractions and the lengths by the same order
+  (a length within the tolerance of another's is no shorter).
 - Every other objective, a heuristic's label among them: one point at most.
 - The status is one its front allows: ``optimal`` and ``feasible`` only with a path,
   ``not_found`` only without.
@@ -25,6 +27,7 @@ from typing import Any
 
 from .registry import CERTIFY, answer_of, certifiers, find
 from .status import Status
+from .tolerance import strictly_shorter
 
 
 def answer_failures(document: dict[str, Any]) -> list[str]:
@@ -41,7 +44,8 @@ def answer_failures(document: dict[str, Any]) -> list[str]:
             pa, pb = fraction(a), fraction(b)
             if a is b or pa is None or pb is None:
                 continue
-            if pa >= pb and a["corrections"] <= b["corrections"] and a["length"] <= b["length"]:
+            shorter = strictly_shorter(b["length"], a["length"])
+            if pa >= pb and a["corrections"] <= b["corrections"] and not shorter:
                 return [
                     f"front: the point with {b['corrections']} corrections, {b['length']!r} m "
                     f"and p = {pb} is dominated by {a['corrections']}, {a['length']!r} m, "
@@ -92,7 +96,8 @@ def form(document: dict[str, Any]) -> str:
     elif answer == "front":
         shape = (
             f"a Pareto front of {len(front)} point{'s' if len(front) > 1 else ''}, corrections "
-            "strictly increasing and lengths strictly decreasing"
+            "strictly increasing and each length shorter than the one before by more than the "
+            "length tolerance"
         )
     elif answer == "tradeoff":
         shape = f"{len(front)} points, none dominating another in probability, corrections, length"
