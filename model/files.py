@@ -14,16 +14,28 @@ starts, a target that could never be written that way:
   process): it is not replaced silently.
 
 Both raise :class:`OutputError`, one line naming the file.
+
+:func:`refuse_overlap` refuses a command whose output is one of its inputs (the same file
+through a symbolic or hard link, or a path that resolves to an input's), before anything is
+read or written: the command line declares each command's inputs and outputs once
+(:func:`uavplan.cli.parser.declared_files`) and checks them here.
+
+:func:`open_input` is the one way every input file is opened (:func:`read_input` reads it
+whole): anything but a regular file (a FIFO, a socket, a device, a directory) is refused
+without blocking, as :class:`NotRegularFile`, an :class:`OSError` whose ``strerror`` says why,
+which every reader turns into its own one-line error.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import stat
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
+from typing import BinaryIO
 
 
 class OutputError(ValueError):
@@ -139,3 +151,101 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[str]:
             os.replace(tmp, path)
         except OSError as exc:
             raise OutputError(target, f"could not be written ({exc.strerror or exc})") from None
+
+
+class NotRegularFile(OSError):
+    """An input that is not a regular file; ``strerror`` says what it is instead."""
+
+
+NOT_REGULAR = "is not a regular file (a FIFO, socket or device), so it is not read"
+"""Why an input that is not a regular file or a directory is refused."""
+
+
+def _kind_refusal(mode: int) -> str | None:
+    if stat.S_ISREG(mode):
+        return None
+    if stat.S_ISDIR(mode):
+        return "is a directory"
+    return NOT_REGULAR
+
+
+@contextlib.contextmanager
+def open_input(path: str | os.PathLike[str]) -> Iterator[BinaryIO]:
+    """The regular file ``path``, open for reading in binary mode.
+
+    The file is opened with ``O_NONBLOCK`` and judged by ``fstat`` of what was opened, so that
+    a FIFO never blocks the program (opening one for reading without it waits for a writer)
+    and a file swapped for a FIFO after a ``stat`` is still refused. A path that ``stat``
+    already shows to be something else is not opened at all (opening a device can act).
+
+    Raises
+    ------
+    NotRegularFile
+        If ``path`` is a directory, FIFO, socket or device.
+    OSError
+        If it cannot be opened (``strerror`` says why).
+    """
+    why = _kind_refusal(os.stat(path).st_mode)
+    if why is not None:
+        raise NotRegularFile(errno.EINVAL, why, os.fspath(path))
+    fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    try:
+        why = _kind_refusal(os.fstat(fd).st_mode)
+        if why is not None:
+            raise NotRegularFile(errno.EINVAL, why, os.fspath(path))
+        os.set_blocking(fd, True)
+        fh = os.fdopen(fd, "rb")
+    except BaseException:
+        os.close(fd)
+        raise
+    with fh:
+        yield fh
+
+
+def read_input(path: str | os.PathLike[str]) -> bytes:
+    """The bytes of the regular file ``path`` (see :func:`open_input`)."""
+    with open_input(path) as fh:
+        return fh.read()
+
+
+def same_file(a: str | os.PathLike[str], b: str | os.PathLike[str]) -> bool:
+    """Whether ``a`` and ``b`` name one file: :func:`os.path.samefile` when both exist (so
+    through symbolic and hard links), else equal resolved paths."""
+    try:
+        return os.path.samefile(a, b)
+    except (OSError, ValueError):
+        pass
+    try:
+        return os.path.realpath(a) == os.path.realpath(b)
+    except (OSError, ValueError):
+        return False
+
+
+def refuse_overlap(inputs: Iterable[tuple[str, str]], outputs: Iterable[tuple[str, str]]) -> None:
+    """Refuse outputs that are inputs, or one another, before anything is read or written.
+
+    Parameters
+    ----------
+    inputs
+        ``(what, path)`` of each input file.
+    outputs
+        ``(flag, path)`` of each output file.
+
+    Raises
+    ------
+    OutputError
+        For the first output that is the same file as an input (:func:`same_file`) or as an
+        earlier output, naming both.
+    """
+    read = list(inputs)
+    written: list[tuple[str, str]] = []
+    for flag, path in outputs:
+        for what, entry in read:
+            if same_file(path, entry):
+                raise OutputError(
+                    path, f"{flag} is the {what} {entry}: an output never replaces an input"
+                )
+        for other, earlier in written:
+            if same_file(path, earlier):
+                raise OutputError(path, f"{flag} is the file {other} writes too")
+        written.append((flag, path))

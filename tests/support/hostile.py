@@ -176,6 +176,10 @@ def _bad_parquet(folder: Path) -> None:
     (folder / "out.parquet").write_bytes(b"PAR1\x00\x01broken")
 
 
+def _file(name: str, data: bytes = b"keep\n") -> Callable[[Path], None]:
+    return lambda folder: (folder / name).write_bytes(data)
+
+
 def _no_chain(folder: Path) -> None:
     """Data set 2 with δ so large that no leg fits any limit: a valid instance, no path."""
     _header("# delta = 0.001", "# delta = 100.0")(folder)
@@ -312,6 +316,25 @@ CASES: list[Case] = [
          "uavplan: error: /dev/full: the file name must end in .csv"),
     Case("convert -o onto a FIFO", ["convert", "dataset2", "-o", "fifo.csv"], 2,
          "uavplan: error: fifo.csv: is not a regular file", _fifo),
+    # an output that is an input
+    Case("export-model i.lp -o i.lp", ["export-model", "i.lp", "-o", "i.lp"], 2,
+         "uavplan: error: i.lp: -o/--output is the instance file i.lp: an output never "
+         "replaces an input", _file("i.lp"), untouched=["i.lp"]),
+    Case("report i.html -o i.html", ["report", "i.html", "-o", "i.html"], 2,
+         "uavplan: error: i.html: -o/--output is the instance file i.html", _file("i.html"),
+         untouched=["i.html"]),
+    Case("solve i.json --certificate i.json", ["solve", "i.json", "--certificate", "i.json"], 2,
+         "uavplan: error: i.json: --certificate is the instance file i.json", _file("i.json"),
+         untouched=["i.json"]),
+    Case("solve i.png --plot i.png", ["solve", "i.png", "--plot", "i.png"], 2,
+         "uavplan: error: i.png: --plot is the instance file i.png", _file("i.png"),
+         untouched=["i.png"]),
+    Case("library score --runs r.csv -o r.csv", ["library", "score", "--runs", "r.csv", "-o",
+         "r.csv"], 2, "uavplan: error: r.csv: -o/--output is the run file r.csv",
+         _file("r.csv"), untouched=["r.csv"]),
+    Case("bench grid.toml -o grid.toml", ["bench", "grid.toml", "-o", "grid.toml"], 2,
+         "uavplan: error: grid.toml: -o/--output is the grid grid.toml", _grid(ONE_RUN),
+         untouched=["grid.toml"]),
     # check --path
     Case("check --path ''", ["check", "dataset2", "--path", ""], 2,
          "uavplan: error: --path: expected comma-separated point numbers, got ''"),

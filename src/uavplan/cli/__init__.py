@@ -12,8 +12,9 @@ Exit codes (:mod:`uavplan.cli.failures`): 0 success (``check``: feasible); 1 no 
 infeasible path (``check``), and nothing else; 2 bad input or usage (one line on stderr,
 nothing written); 3 a bug (a method returned a path the checker rejects, the two exact methods
 disagree, a heuristic claims to beat the exact front, or any unexpected exception); 130 and 143
-interrupted by SIGINT or SIGTERM (every output as it was, or whole). Standard output closed by
-its reader (``| head``) ends the command silently with 0.
+interrupted by SIGINT or SIGTERM (every output as it was, or whole). An output that is one of
+the command's inputs (the parser declares both) is refused before anything is read or written.
+Standard output closed by its reader (``| head``) ends the command silently with 0.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from __future__ import annotations
 import contextlib
 import sys
 
-from ..model.files import OutputError
+from ..model.files import OutputError, refuse_overlap
 from . import (
     bench_command,
     check_command,
@@ -44,7 +45,7 @@ from .failures import (
     report,
     silence_stdout,
 )
-from .parser import build_parser, joined_values
+from .parser import build_parser, declared_files, joined_values
 from .usage import UsageError
 
 COMMANDS = {
@@ -68,7 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     with Signals() as signals:
         try:
             with guarded_stdout():
-                args = build_parser().parse_args(joined_values(argv))
+                parser = build_parser()
+                args = parser.parse_args(joined_values(argv))
+                # Before anything is read or written: no output may replace an input.
+                refuse_overlap(*declared_files(parser, args))
                 code = COMMANDS[args.command](args)
                 sys.stdout.flush()
             return code

@@ -8,8 +8,10 @@ modes) and the help of every option come from :mod:`uavplan.solvers.registry` an
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import textwrap
+from pathlib import Path
 
 from .. import __version__
 from ..model import DATASET_PARAMETERS, TURN_MODELS
@@ -40,19 +42,88 @@ def joined_values(argv: list[str]) -> list[str]:
     return out
 
 
+def _reads(action: argparse.Action, what: str, folder: str | None = None) -> None:
+    """Declare ``action``'s value an input file (``what`` names it in a refusal); with
+    ``folder``, a folder given there is read as its files matching that pattern."""
+    action.reads = what  # type: ignore[attr-defined]
+    action.folder = folder  # type: ignore[attr-defined]
+
+
+def _writes(action: argparse.Action) -> None:
+    """Declare ``action``'s value an output file (``-``, where accepted, is standard output)."""
+    action.writes = True  # type: ignore[attr-defined]
+
+
+def chosen_actions(
+    parser: argparse.ArgumentParser, args: argparse.Namespace
+) -> list[argparse.Action]:
+    """The actions of ``parser`` and of the subcommands ``args`` chose."""
+    out: list[argparse.Action] = []
+    for action in parser._actions:
+        out.append(action)
+        if isinstance(action, argparse._SubParsersAction):
+            chosen = getattr(args, action.dest, None)
+            if chosen in action.choices:
+                out += chosen_actions(action.choices[chosen], args)
+    return out
+
+
+def flag_name(action: argparse.Action) -> str:
+    """How a refusal names an argument: its flags (``-o/--output``) or its metavar."""
+    return "/".join(action.option_strings) or str(action.metavar or action.dest)
+
+
+def declared_files(
+    parser: argparse.ArgumentParser, args: argparse.Namespace
+) -> tuple[list[tuple[str, str]], list[tuple[str, str]]]:
+    """The input and output files of the command ``args`` holds, as declared in the parser.
+
+    Returns
+    -------
+    inputs
+        ``(what, path)`` of each input file that exists (a bundled name or ``-`` is none; a
+        folder stands for its files of the declared pattern).
+    outputs
+        ``(flag, path)`` of each output file given (``-`` for standard output is none).
+    """
+    inputs: list[tuple[str, str]] = []
+    outputs: list[tuple[str, str]] = []
+    for action in chosen_actions(parser, args):
+        value = getattr(args, action.dest, None)
+        values = value if isinstance(value, list) else [value]
+        for v in values:
+            if not isinstance(v, str) or v in ("", "-"):
+                continue
+            if getattr(action, "writes", False):
+                outputs.append((flag_name(action), v))
+            what = getattr(action, "reads", None)
+            if what is None:
+                continue
+            folder = getattr(action, "folder", None)
+            try:
+                if folder is not None and os.path.isdir(v):
+                    inputs += [(what, str(f)) for f in sorted(Path(v).glob(folder))]
+                elif os.path.lexists(v):
+                    inputs.append((what, v))
+            except (OSError, ValueError):  # a name no file can have: its reader says so
+                continue
+    return inputs, outputs
+
+
 DESCRIPTION = (
     "Plan UAV trajectories under positioning-error correction constraints, and prove them optimal."
 )
 
 
 def _add_instance_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
+    instance = p.add_argument(
         "instance",
         nargs="?",
         default="dataset1",
         help="bundled name (dataset1, dataset2) or a contest CSV/XLSX or own CSV file, or - "
         "for standard input (default: dataset1)",
     )
+    _reads(instance, "instance file")
     g = p.add_argument_group("parameters (for contest files, or to override a file's)")
     g.add_argument(
         "--params", choices=sorted(DATASET_PARAMETERS), help="parameter set of a reference data set"
@@ -167,19 +238,21 @@ def _add_solve(sub: argparse._SubParsersAction) -> None:
     _add_problem_args(s, "every leg flown", registry.PROBLEMS)
     _add_solve_options(s)
     s.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-    s.add_argument(
+    plot = s.add_argument(
         "--plot",
         metavar="FILE.png|FILE.svg|FILE.pdf",
         help="write a figure of the front's paths: 3-D trajectory and error profiles",
     )
+    _writes(plot)
     s.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
     cert = s.add_argument_group("certificates")
-    cert.add_argument(
+    certificate = cert.add_argument(
         "--certificate",
         metavar="FILE.json",
         help="write the answer as a certificate: the instance's SHA-256 and parameters, the "
         "versions, the options and every point's checked waypoints (uavplan verify re-checks it)",
     )
+    _writes(certificate)
     cert.add_argument(
         "--require-optimal",
         action="store_true",
@@ -214,7 +287,7 @@ def _add_compare(sub: argparse._SubParsersAction) -> None:
         metavar="ALPHA",
         help="α of Eq. 14 (default: %(default)s)",
     )
-    m.add_argument("--csv", metavar="FILE.csv", help="also write one row per run")
+    _writes(m.add_argument("--csv", metavar="FILE.csv", help="also write one row per run"))
     m.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     m.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
@@ -323,7 +396,7 @@ def _add_export(sub: argparse._SubParsersAction) -> None:
         metavar="ALPHA",
         help="weighted: α in (0, 1) of Eq. 14, the weight of the length",
     )
-    e.add_argument("-o", "--output", required=True, metavar="FILE.mps|FILE.lp")
+    _writes(e.add_argument("-o", "--output", required=True, metavar="FILE.mps|FILE.lp"))
     e.add_argument("--quiet", action="store_true", help="do not say what was written")
 
 
@@ -334,7 +407,7 @@ WRITTEN_QUIET = "do not say where the instance was written"
 def _add_files(sub: argparse._SubParsersAction) -> None:
     v = sub.add_parser("convert", help="write an instance in the project's own CSV format")
     _add_instance_args(v)
-    v.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN)
+    _writes(v.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN))
     v.add_argument("--quiet", action="store_true", help=WRITTEN_QUIET)
 
     g = sub.add_parser("generate", help="write a contest-like random instance")
@@ -376,7 +449,7 @@ def _add_files(sub: argparse._SubParsersAction) -> None:
         help="range of the zones' radii in metres, only with --zones (default: 1000 5000)",
     )
     g.add_argument("--name", help="instance name (default: gen-<x>x<y>km-s<seed>[-z<N>])")
-    g.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN)
+    _writes(g.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN))
     g.add_argument("--quiet", action="store_true", help=WRITTEN_QUIET)
 
     _add_export(sub)
@@ -384,14 +457,19 @@ def _add_files(sub: argparse._SubParsersAction) -> None:
 
 def _add_bench(sub: argparse._SubParsersAction) -> None:
     b = sub.add_parser("bench", help="run a campaign: instances x methods x seeds, one table")
-    b.add_argument("grid", metavar="GRID.toml", help="the campaign's grid (see uavplan.campaign)")
-    b.add_argument(
+    grid = b.add_argument(
+        "grid", metavar="GRID.toml", help="the campaign's grid (see uavplan.campaign)"
+    )
+    _reads(grid, "grid")
+    # The results table is read too (its runs are skipped), and rewritten by design.
+    table = b.add_argument(
         "-o",
         "--output",
         metavar="FILE",
         help="results table, .csv or .parquet; runs already in it are skipped "
         "(default: GRID-results.csv beside the grid)",
     )
+    _writes(table)
     b.add_argument(
         "--workers", type=int, metavar="N", help="local worker processes (default: cores)"
     )
@@ -413,7 +491,7 @@ def _add_library(sub: argparse._SubParsersAction) -> None:
     ls.add_argument("--quiet", action="store_true", help="accepted, as by every command")
     get = cmds.add_parser("get", help="write a library instance in the own CSV format")
     get.add_argument("name", help="a library name (uavplan library list)")
-    get.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN)
+    _writes(get.add_argument("-o", "--output", required=True, metavar="FILE.csv", help=WRITTEN))
     get.add_argument("--quiet", action="store_true", help=WRITTEN_QUIET)
     sc = cmds.add_parser(
         "score",
@@ -432,9 +510,10 @@ def _add_library(sub: argparse._SubParsersAction) -> None:
         "none with --methods alone)",
     )
     sc.add_argument("--instances", nargs="+", metavar="NAME", help="(default: all)")
-    sc.add_argument(
+    runs = sc.add_argument(
         "--runs", nargs="+", metavar="PATH", help="run files, or folders of *.json run files"
     )
+    _reads(runs, "run file", folder="*.json")
     sc.add_argument(
         "--problem", type=int, choices=(1, 2), default=1, help="of the heuristics (default: 1)"
     )
@@ -443,7 +522,9 @@ def _add_library(sub: argparse._SubParsersAction) -> None:
     )
     sc.add_argument("--generations", type=int, metavar="N", help=f"(default: {GA_GENERATIONS})")
     sc.add_argument("--population", type=int, metavar="N", help=f"(default: {GA_POPULATION})")
-    sc.add_argument("-o", "--output", metavar="FILE.csv", help="also write one row per path")
+    _writes(
+        sc.add_argument("-o", "--output", metavar="FILE.csv", help="also write one row per path")
+    )
     sc.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     sc.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
@@ -456,13 +537,17 @@ def _add_verify(sub: argparse._SubParsersAction) -> None:
         description="Exit 0 when every claim holds, 1 when one fails (each named), 2 for a "
         "malformed certificate or an instance that cannot be read.",
     )
-    v.add_argument("certificate", metavar="FILE.json", help="a certificate of uavplan solve")
-    v.add_argument(
+    _reads(
+        v.add_argument("certificate", metavar="FILE.json", help="a certificate of uavplan solve"),
+        "certificate",
+    )
+    instance = v.add_argument(
         "instance",
         nargs="?",
         help="the instance it answers (default: the certificate's source), read with the "
         "certificate's parameters",
     )
+    _reads(instance, "instance file")
     v.add_argument(
         "--resolve", action="store_true", help="solve again by another exact method and compare"
     )
@@ -483,7 +568,11 @@ def _add_report(sub: argparse._SubParsersAction) -> None:
     _add_instance_args(r)
     _add_problem_args(r, "every leg flown", registry.PROBLEMS)
     _add_solve_options(r)
-    r.add_argument("-o", "--output", required=True, metavar="FILE.html", help="the page to write")
+    _writes(
+        r.add_argument(
+            "-o", "--output", required=True, metavar="FILE.html", help="the page to write"
+        )
+    )
     r.add_argument("--quiet", action="store_true", help="no progress lines, no 'written' line")
 
 
