@@ -33,7 +33,7 @@ from importlib import resources
 from pathlib import Path
 
 from .contest_format import csv_rows, parse_contest_rows, parse_xlsx
-from .files import atomic_path
+from .files import NOT_REGULAR, atomic_path, read_input
 from .instance import Instance
 from .instance_error import InstanceError
 from .own_format import OWN_HEADER, is_own, own_text, parse_own
@@ -121,10 +121,11 @@ def load(
         raise InstanceError(label, not_a_file)
     base = _resolve_params(label, params)
     try:
+        data = read_input(path)
         if path.suffix.lower() in (".xlsx", ".xlsm"):
-            instance = parse_xlsx(path, label, base, overrides)
+            instance = parse_xlsx(io.BytesIO(data), label, base, overrides)
         else:
-            instance = _parse_text(path.read_text(encoding="utf-8-sig"), label, base, overrides)
+            instance = _parse_text(data.decode("utf-8-sig"), label, base, overrides)
     except UnicodeDecodeError as exc:
         raise InstanceError(label, f"not a UTF-8 text file ({exc.reason})") from None
     except csv.Error as exc:
@@ -198,8 +199,9 @@ def _resolve_params(label: str, params: Parameters | str | None) -> Parameters |
 
 
 def _not_a_file(path: Path) -> str | None:
-    """Why ``path`` is not a regular file to read, or ``None``; found with ``os.stat``, so
-    that a FIFO is never opened (opening one blocks)."""
+    """Why ``path`` is not a regular file to read, or ``None`` (then a bundled name may stand
+    for it); the file itself is read by :func:`~uavplan.model.files.read_input`, which
+    refuses a FIFO put there since without blocking."""
     try:
         mode = os.stat(path).st_mode
     except FileNotFoundError:
@@ -212,4 +214,4 @@ def _not_a_file(path: Path) -> str | None:
         return None
     if stat.S_ISDIR(mode):
         return "is a directory, not an instance file"
-    return "is not a regular file (a FIFO, socket or device), so it is not read"
+    return NOT_REGULAR

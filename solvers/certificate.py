@@ -38,7 +38,7 @@ from pathlib import Path
 from typing import Any
 
 from ..model import Instance
-from ..model.files import atomic_path
+from ..model.files import atomic_path, open_input, read_input
 from ..model.own_format import own_text
 from ..model.strict_json import finite
 from ..model.zones import as_zones, zone_to_dict
@@ -73,7 +73,7 @@ def instance_digest(instance: Instance) -> str:
 def file_digest(path: str | os.PathLike[str]) -> str:
     """The SHA-256 (hex) of a file's bytes."""
     digest = hashlib.sha256()
-    with open(path, "rb") as fh:
+    with open_input(path) as fh:
         for block in iter(lambda: fh.read(1 << 20), b""):
             digest.update(block)
     return digest.hexdigest()
@@ -157,7 +157,7 @@ def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
     """
     label = os.fspath(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = read_input(path).decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
         raise CertificateError(f"{label}: cannot be read ({reason})") from None

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from .model import DATASET_PARAMETERS, InstanceError, ParameterError, Parameters, generate, load
+from .model.files import read_input
 from .solvers import registry
 
 if sys.version_info >= (3, 11):
@@ -260,7 +261,7 @@ def read_grid(path: str | os.PathLike[str]) -> list[Run]:
 
 def _toml(path: Path) -> dict[str, Any]:
     try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
+        return tomllib.loads(read_input(path).decode("utf-8"))
     except OSError as exc:
         raise GridError(f"{path}: cannot read ({exc.strerror})") from None
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:

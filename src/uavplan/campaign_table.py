@@ -42,7 +42,7 @@ from typing import Any
 import pandas as pd
 
 from .campaign_grid import METHODS, OBJECTIVES, GridError, shown
-from .model.files import atomic_path
+from .model.files import atomic_path, read_input
 from .solvers import Status
 
 
@@ -170,7 +170,7 @@ def _columns(path: Path, header: list[str]) -> None:
 def _csv(path: Path) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
     """The table in a CSV file, its cells as written, and the line of each row."""
     try:
-        data = path.read_bytes()
+        data = read_input(path)
     except OSError as exc:
         raise GridError(f"{path}: cannot read ({exc.strerror})") from None
     try:
@@ -222,7 +222,7 @@ def _parquet(path: Path) -> tuple[pd.DataFrame, pd.DataFrame, list[str]]:
     import pyarrow
 
     try:
-        stored = pd.read_parquet(path)
+        stored = pd.read_parquet(io.BytesIO(read_input(path)))
     except (OSError, ValueError, pyarrow.ArrowException) as exc:
         reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
         raise GridError(f"{path}: {_NOT_A_TABLE}: not a readable Parquet file ({reason})") from None

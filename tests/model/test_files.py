@@ -9,7 +9,16 @@ from pathlib import Path
 
 import pytest
 
-from uavplan.model.files import OutputError, atomic_path, check_target
+from uavplan.model.files import (
+    NotRegularFile,
+    OutputError,
+    atomic_path,
+    check_target,
+    open_input,
+    read_input,
+    refuse_overlap,
+    same_file,
+)
 
 
 def test_a_finished_write_replaces_the_target_with_ordinary_permissions(tmp_path):
@@ -106,3 +115,95 @@ def test_a_read_only_folder_is_refused_without_privileges(tmp_path):
         f"x.csv: cannot create a file in folder {str(folder)!r} (Permission denied)"
     ), out.stdout + out.stderr
     assert list(folder.iterdir()) == []
+
+
+@pytest.fixture
+def fifo(tmp_path):
+    """A FIFO with a writer end held open, so that a reader which regresses to a blocking open
+    cannot hang the suite (it would read nothing, and be refused for that)."""
+    path = tmp_path / "fifo.json"
+    os.mkfifo(path)
+    keep = os.open(path, os.O_RDWR | os.O_NONBLOCK)
+    yield path
+    os.close(keep)
+
+
+def test_a_regular_file_is_read_whole(tmp_path):
+    """``read_input`` returns a regular file's bytes, through a symbolic link too."""
+    (tmp_path / "a.csv").write_bytes(b"x,y\n")
+    os.symlink("a.csv", tmp_path / "link.csv")
+    assert read_input(tmp_path / "a.csv") == b"x,y\n"
+    assert read_input(tmp_path / "link.csv") == b"x,y\n"
+
+
+def test_anything_but_a_regular_file_is_refused_as_an_os_error(tmp_path, fifo):
+    """A directory, a FIFO, a device and a socket are each refused, with a reason."""
+    import socket
+
+    sock_path = tmp_path / "s.sock"
+    sock = socket.socket(socket.AF_UNIX)
+    sock.bind(str(sock_path))
+    try:
+        for path, why in [
+            (tmp_path, "is a directory"),
+            (fifo, "is not a regular file"),
+            ("/dev/null", "is not a regular file"),
+            (sock_path, "is not a regular file"),
+        ]:
+            with pytest.raises(NotRegularFile) as info:
+                read_input(path)
+            assert isinstance(info.value, OSError) and info.value.strerror.startswith(why)
+    finally:
+        sock.close()
+
+
+def test_a_fifo_swapped_in_after_the_stat_is_refused_by_what_was_opened(fifo, monkeypatch):
+    """The judgement is ``fstat`` of the opened descriptor: a ``stat`` that saw a regular file
+    (the file replaced by a FIFO since) does not let the FIFO be read."""
+    regular = os.stat(__file__)
+    real_stat = os.stat
+    monkeypatch.setattr(os, "stat", lambda p, *a, **k: regular if p == fifo else real_stat(p))
+    with pytest.raises(NotRegularFile), open_input(fifo):
+        pass
+
+
+def test_a_fifo_never_blocks_a_reader_without_a_writer(tmp_path):
+    """Reading a FIFO nobody writes to ends at once in a refusal (in a child process with a
+    timeout, so that a regression fails the test instead of hanging it)."""
+    os.mkfifo(tmp_path / "f")
+    code = (
+        "from uavplan.model.files import read_input\n"
+        "try:\n    read_input('f')\nexcept OSError as e:\n    print(e.strerror)"
+    )
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code], cwd=tmp_path, stdout=subprocess.PIPE, text=True
+    )
+    try:
+        out, _ = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+        proc.wait()
+    assert out.startswith("is not a regular file")
+
+
+def test_same_file_sees_through_links_and_unresolved_names(tmp_path):
+    """Symbolic and hard links and ``missing/../name`` are the file; another file is not."""
+    (tmp_path / "a").write_text("a")
+    (tmp_path / "b").write_text("b")
+    os.symlink("a", tmp_path / "s")
+    os.link(tmp_path / "a", tmp_path / "h")
+    for other in ("a", "s", "h", "missing/../a"):
+        assert same_file(tmp_path / "a", tmp_path / other)
+    assert not same_file(tmp_path / "a", tmp_path / "b")
+    assert not same_file(tmp_path / "a", tmp_path / "absent")
+
+
+def test_refuse_overlap_names_the_output_and_the_input(tmp_path):
+    """The first output that is an input, or an earlier output, is refused; others pass."""
+    (tmp_path / "in.csv").write_text("x")
+    inputs = [("instance file", str(tmp_path / "in.csv"))]
+    refuse_overlap(inputs, [("-o", str(tmp_path / "out.csv"))])
+    with pytest.raises(OutputError, match="-o is the instance file .*in.csv: an output never"):
+        refuse_overlap(inputs, [("-o", str(tmp_path / "in.csv"))])
+    with pytest.raises(OutputError, match="--plot is the file -o writes too"):
+        refuse_overlap(inputs, [("-o", str(tmp_path / "x")), ("--plot", str(tmp_path / "x"))])

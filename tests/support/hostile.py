@@ -40,6 +40,7 @@ class Case:
     unprivileged: bool = False  # run without CAP_DAC_OVERRIDE (see the module)
     interrupt: tuple[int, str] | None = None  # (signal, stderr text to wait for)
     untouched: list[str] = field(default_factory=list)  # files that must keep their bytes
+    timeout: float | None = None  # seconds before the command is killed (a hang fails)
 
 
 @dataclass
@@ -53,7 +54,9 @@ class Outcome:
 
 
 def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
-    """Run ``case`` in ``folder`` (its setup first)."""
+    """Run ``case`` in ``folder`` (its setup first); the command is killed if it has not
+    ended within the case's ``timeout`` (or ``timeout``), or whatever else goes wrong."""
+    timeout = case.timeout or timeout
     if case.setup is not None:
         case.setup(folder)
     before = {name: (folder / name).read_bytes() for name in case.untouched}
@@ -93,6 +96,9 @@ def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
             out, rest = proc.communicate(timeout=timeout)
             err += rest
     finally:
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait()
         if case.stdout:
             stdout.close()  # type: ignore[union-attr]
     for name, data in before.items():
@@ -160,6 +166,23 @@ def _read_only_file(folder: Path) -> None:
 
 def _fifo(folder: Path) -> None:
     os.mkfifo(folder / "fifo.csv")
+
+
+def _fifo_named(name: str, then: Callable[[Path], None] | None = None) -> Callable[[Path], None]:
+    """A FIFO ``name`` (nobody writes to it: a reader that opens it blocking hangs), after
+    ``then``'s setup."""
+
+    def setup(folder: Path) -> None:
+        if then is not None:
+            then(folder)
+        (folder / name).parent.mkdir(exist_ok=True)
+        os.mkfifo(folder / name)
+
+    return setup
+
+
+FIFO_WAIT = 120.0
+"""Seconds a reader of a FIFO gets before it is killed: the refusal takes a second."""
 
 
 def _grid(text: str, out: bytes | None = None) -> Callable[[Path], None]:
@@ -272,6 +295,37 @@ def _output_cases() -> list[Case]:
                  with_grid(lambda folder: None)),
         ]  # fmt: skip
     return cases
+
+
+def _fifo_cases() -> list[Case]:
+    """A FIFO at every place a file is read: instance files of every format, certificates,
+    run files and folder entries, grids and the instances they name, resumed tables."""
+    reg = "is not a regular file"
+    return [
+        Case(f"a FIFO as {what}", args, 2, f"uavplan: error: {blamed}", setup, timeout=FIFO_WAIT)
+        for what, args, blamed, setup in [
+            ("a contest XLSX", ["solve", "f.xlsx", "--params", "dataset1"], f"f.xlsx: {reg}",
+             _fifo_named("f.xlsx")),
+            ("an own CSV, by check", ["check", "f.csv", "--path", "0,1"], f"f.csv: {reg}",
+             _fifo_named("f.csv")),
+            ("the instance of report", ["report", "f.csv", "-o", "r.html"], f"f.csv: {reg}",
+             _fifo_named("f.csv")),
+            ("the instance of export-model", ["export-model", "f.csv", "-o", "m.lp"],
+             f"f.csv: {reg}", _fifo_named("f.csv")),
+            ("a certificate", ["verify", "c.json"], f"c.json: cannot be read ({reg}",
+             _fifo_named("c.json")),
+            ("the instance of verify", ["verify", "c.json", "f.csv"], f"f.csv: {reg}",
+             _fifo_named("f.csv", _certificate())),
+            ("a run file", ["library", "score", "--methods", "--runs", "r.json"],
+             f"r.json: cannot read ({reg}", _fifo_named("r.json")),
+            ("a run folder's entry", ["library", "score", "--methods", "--runs", "d"],
+             f"d/r.json: cannot read ({reg}", _fifo_named("d/r.json")),
+            ("a grid", ["bench", "g.toml", "--quiet"], "g.toml: ", _fifo_named("g.toml")),
+            ("a grid's instance", ["bench", "grid.toml", "--quiet"], "grid.toml: ",
+             _fifo_named("f.csv", _grid('methods = ["label"]\n\n[[instances]]\nname = '
+                                        '"f.csv"\n'))),
+        ]
+    ]  # fmt: skip
 
 
 CASES: list[Case] = [
@@ -392,6 +446,7 @@ CASES: list[Case] = [
     Case("a FIFO as the instance", ["solve", "fifo.csv"], 2,
          "uavplan: error: fifo.csv: is not a regular file (a FIFO, socket or device)",
          _fifo),
+    *_fifo_cases(),
     Case("a duplicate header key", ["solve", "bad.csv"], 2,
          "uavplan: error: bad.csv: row 8: field 'theta': duplicate header key 'theta'",
          _header("", "", extra="# theta = 20.0")),

@@ -44,6 +44,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..heuristics import HEURISTICS, run_heuristic
 from ..model import Instance, check
+from ..model.files import read_input
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
 from ..solvers.registry import options_of
@@ -113,7 +114,7 @@ def read_run(path: str | Path) -> UserRun:
         return LibraryError(f"{where}: {field}: {what}")
 
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = read_input(path).decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise LibraryError(
             f"{where}: cannot read ({getattr(exc, 'strerror', None) or exc})"
