@@ -34,6 +34,7 @@ from .accepted_input import derived_name, name_issue
 from .instance import Instance
 from .instance_error import InstanceError
 from .kinds import Kind
+from .nesting import NestingError, parse_bounded
 from .parameters import Parameters
 from .point_records import (
     PARAMETER_NAMES,
@@ -169,8 +170,8 @@ def _header_block(
         if "=" not in body:
             continue  # a comment line
         try:
-            parsed = tomllib.loads(body)
-        except tomllib.TOMLDecodeError as exc:
+            parsed = parse_bounded(tomllib.loads, body)
+        except (tomllib.TOMLDecodeError, NestingError) as exc:
             raise InstanceError(
                 label, f"bad header line {body!r} ({exc})", line_no, "parameters"
             ) from None

@@ -11,6 +11,10 @@ Where a document must read back bit for bit (:meth:`uavplan.solvers.result.Resul
 value it nulled to ``"inf"``, ``"-inf"`` or ``"nan"``, and :func:`restore_non_finite` puts the
 values back. Finite floats need nothing: :func:`json.dumps` writes them by ``repr``, the
 shortest text that reads back to the same double.
+
+:func:`loads` is the reader of every JSON document the package is given (certificates, run
+files, result documents): strict (no ``NaN``, no ``Infinity``) and nested at most
+:data:`~uavplan.model.nesting.MAX_DEPTH` levels deep.
 """
 
 from __future__ import annotations
@@ -21,7 +25,17 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["dumps", "finite", "locate", "pointer_key", "restore_non_finite", "split_non_finite"]
+from .nesting import parse_bounded
+
+__all__ = [
+    "dumps",
+    "finite",
+    "loads",
+    "locate",
+    "pointer_key",
+    "restore_non_finite",
+    "split_non_finite",
+]
 
 _NAMES = {math.inf: "inf", -math.inf: "-inf"}
 _VALUES = {"inf": math.inf, "-inf": -math.inf, "nan": math.nan}
@@ -50,6 +64,28 @@ def dumps(value: Any, **kwargs: Any) -> str:
     '{"length": null, "corrections": 3}'
     """
     return json.dumps(finite(value), allow_nan=False, **kwargs)
+
+
+def loads(text: str | bytes) -> Any:
+    """The value of the JSON document ``text``, read strictly.
+
+    Raises
+    ------
+    ValueError
+        If ``text`` is not JSON (a :class:`json.JSONDecodeError`, with the line), holds
+        ``NaN``, ``Infinity`` or ``-Infinity``, or nests deeper than
+        :data:`~uavplan.model.nesting.MAX_DEPTH` (a :class:`~uavplan.model.nesting.NestingError`).
+
+    Examples
+    --------
+    >>> loads('{"path": [0, 3, 9]}')
+    {'path': [0, 3, 9]}
+    """
+    return parse_bounded(lambda t: json.loads(t, parse_constant=_no_constant), text)
+
+
+def _no_constant(name: str) -> None:
+    raise ValueError(f"{name} is not a JSON number")
 
 
 def split_non_finite(value: Any) -> tuple[Any, dict[str, str]]:

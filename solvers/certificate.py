@@ -41,6 +41,7 @@ from ..model import Instance
 from ..model.files import atomic_path, open_input, read_input
 from ..model.own_format import own_text
 from ..model.strict_json import finite
+from ..model.strict_json import loads as strict_loads
 from ..model.zones import as_zones, zone_to_dict
 from .result import Result
 from .task import Task
@@ -162,7 +163,7 @@ def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
         reason = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
         raise CertificateError(f"{label}: cannot be read ({reason})") from None
     try:
-        document = json.loads(text, parse_constant=_no_constant)
+        document = strict_loads(text)
     except ValueError as exc:
         raise CertificateError(f"{label}: not a JSON document ({exc})") from None
     validate(document, label)

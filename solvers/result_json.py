@@ -24,6 +24,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..model import CheckReport, Leg, Reliability, Turning
+from ..model.strict_json import loads as strict_loads
 from ..model.strict_json import locate, pointer_key, restore_non_finite, split_non_finite
 from .result import FrontPoint, Result
 from .status import Status
@@ -60,7 +61,7 @@ def loads_result(text: str | bytes) -> Result:
         If ``text`` is not such a document; the message names what is wrong.
     """
     try:
-        data = json.loads(text)
+        data = strict_loads(text)
     except ValueError as exc:
         raise ValueError(f"not a uavplan result document: not JSON ({exc})") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:

@@ -22,6 +22,7 @@ from typing import Any
 
 from .model import DATASET_PARAMETERS, InstanceError, ParameterError, Parameters, generate, load
 from .model.files import read_input
+from .model.nesting import NestingError, parse_bounded
 from .solvers import registry
 
 if sys.version_info >= (3, 11):
@@ -261,10 +262,10 @@ def read_grid(path: str | os.PathLike[str]) -> list[Run]:
 
 def _toml(path: Path) -> dict[str, Any]:
     try:
-        return tomllib.loads(read_input(path).decode("utf-8"))
+        return parse_bounded(tomllib.loads, read_input(path).decode("utf-8"))
     except OSError as exc:
         raise GridError(f"{path}: cannot read ({exc.strerror})") from None
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError, NestingError) as exc:
         raise GridError(f"{path}: not valid TOML ({exc})") from None
 
 

@@ -78,3 +78,16 @@ def test_a_table_that_does_not_fit_the_document_is_refused(table, message):
 def test_the_examples_run():
     """The module's Examples run as written."""
     assert doctest.testmod(strict_json).failed == 0
+
+
+def test_loads_refuses_constants_and_deep_documents():
+    """The package's JSON reader refuses NaN and Infinity, and nesting past the limit."""
+    from uavplan.model.nesting import NestingError
+    from uavplan.model.strict_json import loads
+
+    assert loads('{"a": [1.5, null]}') == {"a": [1.5, None]}
+    for constant in ("NaN", "Infinity", "-Infinity"):
+        with pytest.raises(ValueError, match=f"{constant} is not a JSON number"):
+            loads(f"[{constant}]")
+    with pytest.raises(NestingError):
+        loads("[" * 100_000 + "]" * 100_000)

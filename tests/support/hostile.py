@@ -328,6 +328,47 @@ def _fifo_cases() -> list[Case]:
     ]  # fmt: skip
 
 
+DEEP = 100_000
+"""Levels of nesting of the deep documents: far past any parser's recursion."""
+
+
+def _deep_file(name: str, text: Callable[[str], str]) -> Callable[[Path], None]:
+    """A file ``name`` holding ``text`` of a JSON/TOML array nested :data:`DEEP` levels."""
+    deep = "[" * DEEP + "]" * DEEP
+    return lambda folder: (folder / name).write_text(text(deep), encoding="utf-8")
+
+
+def _deep_header(line: Callable[[str], str]) -> Callable[[Path], None]:
+    """Data set 2 with one more header line, ``line`` of a value nested :data:`DEEP` levels."""
+
+    def setup(folder: Path) -> None:
+        lines = _lines()
+        lines.insert(2, line("[" * DEEP + "]" * DEEP))
+        _write(folder, "deep.csv", lines)
+
+    return setup
+
+
+def _deep_cases() -> list[Case]:
+    """A document nested :data:`DEEP` levels deep at every reader that parses nesting."""
+    return [
+        Case(f"{what} nested {DEEP} levels deep", args, 2, f"uavplan: error: {blamed}", setup)
+        for what, args, blamed, setup in [
+            ("a certificate", ["verify", "c.json"],
+             "c.json: not a JSON document (nested deeper than", _deep_file("c.json", str)),
+            ("a run file", ["library", "score", "--methods", "--runs", "r.json"],
+             "r.json: not a run file (nested deeper than",
+             _deep_file("r.json", lambda d: '{"paths": ' + d + "}")),
+            ("a grid", ["bench", "g.toml"], "g.toml: not valid TOML (nested deeper than",
+             _deep_file("g.toml", lambda d: f"methods = {d}\n")),
+            ("an own CSV header line", ["check", "deep.csv", "--path", "0,326"],
+             "deep.csv: row 3: ", _deep_header(lambda d: f"# alpha1 = {d}")),
+            ("a zone line", ["check", "deep.csv", "--path", "0,326"], "deep.csv: row 3: ",
+             _deep_header(lambda d: "# zone = " + "{a = " * DEEP + "1" + "}" * DEEP)),
+        ]
+    ]  # fmt: skip
+
+
 CASES: list[Case] = [
     # input that crashed
     Case("an id of 1e30", ["check", "bad.csv", "--path", "0,326"], 2,
@@ -447,6 +488,7 @@ CASES: list[Case] = [
          "uavplan: error: fifo.csv: is not a regular file (a FIFO, socket or device)",
          _fifo),
     *_fifo_cases(),
+    *_deep_cases(),
     Case("a duplicate header key", ["solve", "bad.csv"], 2,
          "uavplan: error: bad.csv: row 8: field 'theta': duplicate header key 'theta'",
          _header("", "", extra="# theta = 20.0")),

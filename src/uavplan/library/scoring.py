@@ -45,6 +45,8 @@ from typing import TYPE_CHECKING, Any
 from ..heuristics import HEURISTICS, run_heuristic
 from ..model import Instance, check
 from ..model.files import read_input
+from ..model.nesting import NestingError
+from ..model.strict_json import loads as strict_loads
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
 from ..solvers.registry import options_of
@@ -120,9 +122,13 @@ def read_run(path: str | Path) -> UserRun:
             f"{where}: cannot read ({getattr(exc, 'strerror', None) or exc})"
         ) from None
     try:
-        doc = json.loads(text, parse_constant=lambda c: _refuse_constant(where, c))
+        doc = strict_loads(text)
     except json.JSONDecodeError as exc:
         raise LibraryError(f"{where}: line {exc.lineno}: not valid JSON ({exc.msg})") from None
+    except NestingError as exc:
+        raise LibraryError(f"{where}: not a run file ({exc})") from None
+    except ValueError as exc:
+        raise LibraryError(f"{where}: not strict JSON ({exc})") from None
     if not isinstance(doc, dict):
         raise LibraryError(f"{where}: expected one JSON object")
     for key in doc:
@@ -170,10 +176,6 @@ def read_run(path: str | Path) -> UserRun:
         tuple(tuple(p) for p in paths),
         where,
     )
-
-
-def _refuse_constant(where: str, constant: str) -> Any:
-    raise LibraryError(f"{where}: not strict JSON ({constant} is no JSON number)")
 
 
 def read_runs(sources: Iterable[str | Path]) -> list[UserRun]:
