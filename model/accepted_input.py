@@ -48,6 +48,8 @@ from __future__ import annotations
 
 import unicodedata
 
+from .quoting import quote
+
 MAX_ID = 2**53 - 1
 """The largest magnitude of a point number."""
 
@@ -100,10 +102,10 @@ def points_issue(count: int) -> str | None:
 def name_issue(name: object) -> str | None:
     """Why ``name`` is not an accepted instance name, or ``None``."""
     if not isinstance(name, str):
-        return f"expected a string, got {name!r}"
+        return f"expected a string, got {quote(name)}"
     for i, char in enumerate(name):
         if unicodedata.category(char) in _REFUSED_CATEGORIES:
-            return f"must not contain control or line-break characters, got {char!r} at {i}"
+            return f"must not contain control or line-break characters, got {quote(char)} at {i}"
     return None
 
 

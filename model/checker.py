@@ -56,6 +56,7 @@ from .instance import Instance
 from .kinds import Kind
 from .option_error import OptionError, only_for_problem
 from .parameters import Parameters
+from .quoting import quote
 from .reliability import Reliability, default_reliability, propagate
 from .turning import Turning, default_turning
 
@@ -149,7 +150,7 @@ def _settings(
 ) -> tuple[Turning | None, Reliability | None]:
     """The settings the check flies under: refuse those of another problem, fill defaults."""
     if problem not in PROBLEMS:
-        raise OptionError("problem", f"expected 1, 2 or 3, got {problem!r}")
+        raise OptionError("problem", f"expected 1, 2 or 3, got {quote(problem)}")
     if turning is not None and problem != 2:
         raise OptionError("turning", only_for_problem(2))
     if reliability is not None and problem != 3:
@@ -325,7 +326,7 @@ def _zone_entered(
     if k < 0:
         return []
     zone = instance.zones[k]
-    label = f"no-fly zone {k}" + (f" {zone.name!r}" if zone.name else "")
+    label = f"no-fly zone {k}" + (f" {quote(zone.name)}" if zone.name else "")
     flown = "" if turning is None else "flown "
     return [f"the {flown}leg {points[0]} -> {points[1]} enters {label}: {zone.describe()}"]
 

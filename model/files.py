@@ -37,6 +37,8 @@ from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import BinaryIO
 
+from .quoting import quote
+
 
 class OutputError(ValueError):
     """An output that cannot be written. ``str()`` is one line naming the file.
@@ -58,9 +60,9 @@ def _refusal(target: Path) -> str | None:
     """Why ``target`` cannot be replaced by a new file, or ``None``."""
     folder = target.parent
     if not folder.exists():
-        return f"folder {str(folder)!r} does not exist"
+        return f"folder {quote(str(folder))} does not exist"
     if not folder.is_dir():
-        return f"{str(folder)!r} is not a folder"
+        return f"{quote(str(folder))} is not a folder"
     try:
         st = target.lstat()
     except FileNotFoundError:
@@ -114,7 +116,7 @@ def _temporary(target: Path) -> Iterator[str]:
     except OSError as exc:
         folder = str(target.parent)
         raise OutputError(
-            target, f"cannot create a file in folder {folder!r} ({exc.strerror or exc})"
+            target, f"cannot create a file in folder {quote(folder)} ({exc.strerror or exc})"
         ) from None
     os.close(fd)
     try:

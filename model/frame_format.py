@@ -31,6 +31,7 @@ from .point_records import (
     read_xyz,
     shown,
 )
+from .quoting import quote
 
 if TYPE_CHECKING:
     from .instance import Instance
@@ -105,7 +106,7 @@ def _parameters(label: str, params: Parameters | str) -> Parameters:
     known = ", ".join(DATASET_PARAMETERS)
     raise InstanceError(
         label,
-        f"expected a Parameters object or a parameter set ({known}), got {params!r}",
+        f"expected a Parameters object or a parameter set ({known}), got {quote(params)}",
         field="params",
     )
 
@@ -117,13 +118,13 @@ def _columns(label: str, frame: pd.DataFrame) -> dict[str, int]:
         key = column.strip().lower() if isinstance(column, str) else column
         if key not in COLUMNS:
             expected = ", ".join(REQUIRED_COLUMNS) + " and optionally unreliable"
-            raise InstanceError(label, f"unknown column {column!r} (expected {expected})")
+            raise InstanceError(label, f"unknown column {quote(column)} (expected {expected})")
         if key in found:
-            raise InstanceError(label, f"column {key!r} appears more than once", field=key)
+            raise InstanceError(label, f"column {quote(key)} appears more than once", field=key)
         found[key] = i
     missing = [c for c in REQUIRED_COLUMNS if c not in found]
     if missing:
-        raise InstanceError(label, f"missing column {missing[0]!r}", field=missing[0])
+        raise InstanceError(label, f"missing column {quote(missing[0])}", field=missing[0])
     return found
 
 

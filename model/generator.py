@@ -38,6 +38,7 @@ from .accepted_input import MAX_COORDINATE, MAX_POINTS, name_issue
 from .instance import Instance
 from .kinds import Kind
 from .parameters import DATASET_PARAMETERS, ParameterError, Parameters
+from .quoting import quote
 from .zones import Box, Cylinder, Sphere, Zone
 
 CONTEST_DENSITY = 611 / 10_000.0
@@ -158,9 +159,9 @@ def _checked_zones(zones: int, zone_radius: tuple[float, float] | None) -> tuple
     """The radius range to draw from; refuse a bad zone count or radius range, or a range
     given without zones (a :class:`ParameterError`)."""
     if isinstance(zones, bool) or not isinstance(zones, (int, np.integer)) or zones < 0:
-        raise ParameterError("zones", f"must be a non-negative integer, got {zones!r}")
+        raise ParameterError("zones", f"must be a non-negative integer, got {quote(zones)}")
     if zones > 100_000:
-        raise ParameterError("zones", f"at most 100000, got {zones!r}")
+        raise ParameterError("zones", f"at most 100000, got {quote(zones)}")
     if zone_radius is None:
         return ZONE_RADIUS
     if not zones:
@@ -169,11 +170,11 @@ def _checked_zones(zones: int, zone_radius: tuple[float, float] | None) -> tuple
         low, high = (float(r) for r in zone_radius)
     except (TypeError, ValueError):
         raise ParameterError(
-            "zone_radius", f"expected two numbers (low, high), got {zone_radius!r}"
+            "zone_radius", f"expected two numbers (low, high), got {quote(zone_radius)}"
         ) from None
     if not (math.isfinite(low) and math.isfinite(high) and 0.0 < low <= high):
         raise ParameterError(
-            "zone_radius", f"expected 0 < low <= high, both finite, got {zone_radius!r}"
+            "zone_radius", f"expected 0 < low <= high, both finite, got {quote(zone_radius)}"
         )
     return low, high
 
@@ -192,15 +193,15 @@ def _checked(
         x_km = y_km = float(area_km)
     for value in (x_km, y_km):
         if not math.isfinite(value) or value <= 0:
-            raise ParameterError("area_km", f"must be positive and finite, got {value!r}")
+            raise ParameterError("area_km", f"must be positive and finite, got {quote(value)}")
         if value > MAX_SIDE_KM:
             raise ParameterError(
                 "area_km",
                 f"a side is at most {MAX_SIDE_KM:g} km (coordinates are at most "
-                f"{MAX_COORDINATE:g} m), got {value!r}",
+                f"{MAX_COORDINATE:g} m), got {quote(value)}",
             )
     if not math.isfinite(density) or density < 0:
-        raise ParameterError("density", f"must be >= 0 and finite, got {density!r}")
+        raise ParameterError("density", f"must be >= 0 and finite, got {quote(density)}")
     inner = density * x_km * y_km  # finite or inf, never an OverflowError
     if inner > MAX_POINTS or round(inner) + 2 > MAX_POINTS:
         field = "density" if density > CONTEST_DENSITY else "area_km"
@@ -214,7 +215,7 @@ def _checked(
     shares = {"vertical_share": vertical_share, "unreliable_share": unreliable_share}
     for label, share in shares.items():
         if not 0.0 <= share <= 1.0:
-            raise ParameterError(label, f"must lie in [0, 1], got {share!r}")
+            raise ParameterError(label, f"must lie in [0, 1], got {quote(share)}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ParameterError("seed", f"must be a non-negative integer, got {seed!r}")
+        raise ParameterError("seed", f"must be a non-negative integer, got {quote(seed)}")
     return x_km, y_km

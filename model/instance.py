@@ -18,6 +18,7 @@ from .accepted_input import (
 )
 from .kinds import Kind
 from .parameters import Parameters
+from .quoting import quote
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -116,14 +117,14 @@ class Instance:
         if bad.size:
             value = float(coords[bad[0]][np.abs(coords[bad[0]]) > MAX_COORDINATE][0])
             issue = coordinate_issue(value)
-            raise ValueError(f"row {bad[0]}: field 'coords': coordinate {value!r} is {issue}")
+            raise ValueError(f"row {bad[0]}: field 'coords': coordinate {quote(value)} is {issue}")
         kinds = np.asarray(self.kinds)
         if kinds.shape != (n,):
             raise ValueError(f"field 'kinds': expected shape ({n},), got {kinds.shape}")
         valid = np.isin(kinds, [int(k) for k in Kind])
         if not valid.all():
             row = int(np.flatnonzero(~valid)[0])
-            raise ValueError(f"row {row}: field 'kind': unknown kind code {kinds[row]!r}")
+            raise ValueError(f"row {row}: field 'kind': unknown kind code {quote(kinds[row])}")
         unreliable = np.asarray(self.unreliable)
         if unreliable.shape != (n,):
             raise ValueError(f"field 'unreliable': expected shape ({n},), got {unreliable.shape}")

@@ -47,6 +47,7 @@ from .point_records import (
     read_integer,
     read_xyz,
 )
+from .quoting import quote
 from .zones import Zone, zone_from_dict, zone_to_dict
 
 if sys.version_info >= (3, 11):
@@ -173,17 +174,19 @@ def _header_block(
             parsed = parse_bounded(tomllib.loads, body)
         except (tomllib.TOMLDecodeError, NestingError) as exc:
             raise InstanceError(
-                label, f"bad header line {body!r} ({exc})", line_no, "parameters"
+                label, f"bad header line {quote(body)} ({exc})", line_no, "parameters"
             ) from None
         for key, value in parsed.items():
             if key == "zone":
                 zone_lines.append((line_no, value))
                 continue
             if key != "name" and key not in PARAMETER_NAMES:
-                raise InstanceError(label, f"unknown header key {key!r}", line_no, key)
+                raise InstanceError(label, f"unknown header key {quote(key)}", line_no, key)
             if key in where:
                 first = f"first on line {where[key]}"
-                raise InstanceError(label, f"duplicate header key {key!r} ({first})", line_no, key)
+                raise InstanceError(
+                    label, f"duplicate header key {quote(key)} ({first})", line_no, key
+                )
             values[key], where[key] = value, line_no
     return values, where, line_no, zone_lines
 

@@ -16,6 +16,7 @@ from dataclasses import asdict, dataclass, fields
 
 from .accepted_input import DELTA_RANGE, LIMIT_RANGE, MAX_CAP, MAX_RADIUS
 from .kinds import Kind
+from .quoting import quote
 
 LIMITS = ("alpha1", "alpha2", "beta1", "beta2", "theta")
 """The error limits, whose range is :data:`~uavplan.model.accepted_input.LIMIT_RANGE`."""
@@ -135,17 +136,17 @@ def _range_issue(name: str, value: float, low: float, high: float, unit: str) ->
     """Why ``value`` lies outside ``[low, high]`` (``(0, high]`` for the success probability
     and the radius), or ``None``."""
     if name == "success_probability":
-        return None if 0 < value <= 1 else f"must lie in (0, 1], got {value!r}"
+        return None if 0 < value <= 1 else f"must lie in (0, 1], got {quote(value)}"
     if name == "failure_cap":
         if value < 0:
-            return f"must be >= 0, got {value!r}"
+            return f"must be >= 0, got {quote(value)}"
     elif value <= 0:
-        return f"must be positive, got {value!r}"
+        return f"must be positive, got {quote(value)}"
     unit = f" {unit}" if unit else ""
     if value < low:
-        return f"must be at least {low:g}{unit}, got {value!r}"
+        return f"must be at least {low:g}{unit}, got {quote(value)}"
     if value > high:
-        return f"must be at most {high:g}{unit}, got {value!r}"
+        return f"must be at most {high:g}{unit}, got {quote(value)}"
     return None
 
 

@@ -20,6 +20,7 @@ from .instance import Instance
 from .instance_error import InstanceError
 from .kinds import Kind
 from .parameters import ParameterError, Parameters
+from .quoting import cut, quote
 
 PARAMETER_NAMES = [f.name for f in fields(Parameters)]
 """Every field of :class:`Parameters`, in order."""
@@ -49,7 +50,7 @@ def shown(cell: object) -> str:
         text = str(cell).strip()
     except ValueError:  # an integer with more digits than Python converts to text
         return "<a very long number>"
-    return repr(text if len(text) <= SHOWN else text[: SHOWN - 3] + "...")
+    return quote(cut(text, SHOWN))
 
 
 def read_number(label: str, row: int, field: str, cell: object) -> float:

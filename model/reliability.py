@@ -47,6 +47,7 @@ import numpy as np
 
 from .instance import Instance
 from .kinds import Kind
+from .quoting import quote
 
 MAX_FLIGHTS = 10**8
 """Most flights :func:`simulate` flies: about 20 s on data set 1's 9-leg path (0.18 µs per
@@ -86,9 +87,9 @@ class Reliability:
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.success) and 0.0 < self.success <= 1.0):
-            raise ValueError(f"field 'success': must lie in (0, 1], got {self.success!r}")
+            raise ValueError(f"field 'success': must lie in (0, 1], got {quote(self.success)}")
         if not (math.isfinite(self.cap) and self.cap >= 0.0):
-            raise ValueError(f"field 'cap': must be a number >= 0, got {self.cap!r}")
+            raise ValueError(f"field 'cap': must be a number >= 0, got {quote(self.cap)}")
         object.__setattr__(self, "success", float(self.success))
         object.__setattr__(self, "cap", float(self.cap))
 

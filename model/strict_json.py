@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 
 from .nesting import parse_bounded
+from .quoting import quote
 
 __all__ = [
     "dumps",
@@ -128,10 +129,14 @@ def restore_non_finite(data: Any, table: dict[str, str]) -> Any:
     """
     for pointer, name in table.items():
         if name not in _VALUES:
-            raise ValueError(f"non-finite value {name!r} at {pointer!r}: expected inf, -inf or nan")
+            raise ValueError(
+                f"non-finite value {quote(name)} at {quote(pointer)}: expected inf, -inf or nan"
+            )
         parent, key = locate(data, pointer)
         if parent[key] is not None:
-            raise ValueError(f"non-finite value at {pointer!r}: the document holds no null there")
+            raise ValueError(
+                f"non-finite value at {quote(pointer)}: the document holds no null there"
+            )
         parent[key] = _VALUES[name]
     return data
 
@@ -164,7 +169,7 @@ def locate(data: Any, pointer: str) -> tuple[Any, Any]:
         If ``pointer`` names no value of ``data``.
     """
     if not pointer.startswith("/"):
-        raise ValueError(f"not a JSON Pointer to a value inside the document: {pointer!r}")
+        raise ValueError(f"not a JSON Pointer to a value inside the document: {quote(pointer)}")
     keys = [k.replace("~1", "/").replace("~0", "~") for k in pointer[1:].split("/")]
     node = data
     try:
@@ -173,5 +178,5 @@ def locate(data: Any, pointer: str) -> tuple[Any, Any]:
         last: Any = int(keys[-1]) if isinstance(node, list) else keys[-1]
         node[last]  # noqa: B018 -- the value must exist
     except (KeyError, IndexError, ValueError, TypeError):
-        raise ValueError(f"no value at {pointer!r} in the document") from None
+        raise ValueError(f"no value at {quote(pointer)} in the document") from None
     return node, last

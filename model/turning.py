@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Any
 
 from .accepted_input import MAX_RADIUS
 from .option_error import OptionError
+from .quoting import quote
 
 if TYPE_CHECKING:
     from .instance import Instance
@@ -52,18 +53,20 @@ class Turning:
     def __post_init__(self) -> None:
         radius = self.radius
         if isinstance(radius, bool) or not isinstance(radius, numbers.Real):
-            raise OptionError("turning", f"the radius must be a number of metres, got {radius!r}")
+            raise OptionError(
+                "turning", f"the radius must be a number of metres, got {quote(radius)}"
+            )
         radius = float(radius)
         if not (math.isfinite(radius) and 0 < radius <= MAX_RADIUS):
             raise OptionError(
                 "turning",
                 f"the radius must be a positive number of metres at most {MAX_RADIUS:g}, "
-                f"got {radius!r}",
+                f"got {quote(radius)}",
             )
         if self.model not in MODELS:
             raise OptionError(
                 "turning",
-                f"the turning model must be one of {', '.join(MODELS)}, got {self.model!r}",
+                f"the turning model must be one of {', '.join(MODELS)}, got {quote(self.model)}",
             )
         if self.heading is not None:
             object.__setattr__(self, "heading", unit_heading(self.heading))
@@ -87,7 +90,8 @@ class Turning:
             unit = unit_heading(heading)
             if max(abs(a - b) for a, b in zip(unit, heading)) > 1e-12:
                 raise OptionError(
-                    "turning", f"a recorded heading at A must be a unit vector, got {heading!r}"
+                    "turning",
+                    f"a recorded heading at A must be a unit vector, got {quote(heading)}",
                 )
             object.__setattr__(turning, "heading", tuple(float(c) for c in heading))
         return turning
@@ -124,7 +128,7 @@ def unit_heading(heading: object) -> tuple[float, float, float]:
         h = ()
     if len(h) != 3 or not all(math.isfinite(c) for c in h):
         raise OptionError(
-            "turning", f"the heading at A must be three finite numbers, got {heading!r}"
+            "turning", f"the heading at A must be three finite numbers, got {quote(heading)}"
         )
     largest = max(abs(c) for c in h)
     if largest == 0.0:

@@ -59,6 +59,7 @@ from ..model.files import atomic_path, check_target
 from ..model.formulation import build_milp
 from ..model.formulation.names import column_names, row_names
 from ..model.option_error import OptionError
+from ..model.quoting import quote
 from ..model.reliability import default_reliability
 from .backends.base import SolveRequest
 from .eq14 import eq14_weights
@@ -221,7 +222,7 @@ def _failure_cap(instance: Instance, problem: int, reliability: Reliability | No
     if problem not in EXPORT_PROBLEMS:
         raise OptionError(
             "problem",
-            f"expected 1 or 3, got {problem!r} (Problem 2's flown length is not linear, so it "
+            f"expected 1 or 3, got {quote(problem)} (Problem 2's flown length is not linear, so it "
             "has no model file)",
         )
     if problem == 1:
@@ -251,7 +252,7 @@ def _weights(
 ) -> tuple[float, float]:
     if objective not in EXPORT_OBJECTIVES:
         raise OptionError(
-            "objective", f"expected one of {', '.join(EXPORT_OBJECTIVES)}, got {objective!r}"
+            "objective", f"expected one of {', '.join(EXPORT_OBJECTIVES)}, got {quote(objective)}"
         )
     if budget is not None:
         if objective == "min-corrections":

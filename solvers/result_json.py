@@ -24,6 +24,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..model import CheckReport, Leg, Reliability, Turning
+from ..model.quoting import quote
 from ..model.strict_json import loads as strict_loads
 from ..model.strict_json import locate, pointer_key, restore_non_finite, split_non_finite
 from .result import FrontPoint, Result
@@ -65,20 +66,20 @@ def loads_result(text: str | bytes) -> Result:
     except ValueError as exc:
         raise ValueError(f"not a uavplan result document: not JSON ({exc})") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise ValueError(f"not a uavplan result document: its format is not {FORMAT!r}")
+        raise ValueError(f"not a uavplan result document: its format is not {quote(FORMAT)}")
     if data.get("version") != VERSION:
         version = data.get("version")
-        raise ValueError(f"uavplan result document version {version!r}: expected {VERSION}")
+        raise ValueError(f"uavplan result document version {quote(version)}: expected {VERSION}")
     try:
         restore_non_finite(data, data.get("non_finite", {}))
         for pointer in data.get("tuples", []):
             if not pointer.startswith("/stats/"):
-                raise ValueError(f"a tuple outside the stats: {pointer!r}")
+                raise ValueError(f"a tuple outside the stats: {quote(pointer)}")
             container, key = locate(data, pointer)
             container[key] = tuple(container[key])
         return _result(data)
     except KeyError as exc:
-        raise ValueError(f"uavplan result document: missing field {exc.args[0]!r}") from None
+        raise ValueError(f"uavplan result document: missing field {quote(exc.args[0])}") from None
     except (TypeError, ValueError, AttributeError) as exc:
         raise ValueError(f"uavplan result document: {exc}") from None
 

@@ -16,6 +16,7 @@ from typing import Any
 
 from ..model import Instance, Reliability, Turning
 from ..model.option_error import OptionError, only_for_problem
+from ..model.quoting import quote
 from ..model.reliability import default_reliability
 from ..model.turning import default_turning
 from .options import GA_PREFERENCE, OPTIONS
@@ -104,7 +105,7 @@ def make_task(
         value out of range, or a missing option the objective needs.
     """
     if problem not in PROBLEMS:
-        raise OptionError("problem", f"expected 1, 2 or 3, got {problem!r}")
+        raise OptionError("problem", f"expected 1, 2 or 3, got {quote(problem)}")
     given = {k: v for k, v in given.items() if v is not None}
     unknown = [k for k in given if k not in OPTIONS]
     if unknown:
@@ -137,7 +138,7 @@ def _objective(problem: int, method: str | None, objective: str | None) -> str |
     if objective is None:
         return None
     if objective not in OBJECTIVES:
-        raise OptionError("objective", f"unknown objective {objective!r}")
+        raise OptionError("objective", f"unknown objective {quote(objective)}")
     allowed = P3_OBJECTIVES if problem == 3 else P12_OBJECTIVES
     if objective not in allowed:
         where = "Problem 3" if objective in P3_OBJECTIVES else "Problems 1 and 2"
@@ -179,7 +180,7 @@ def _accept(
     if why is None and allowed is not None and value not in allowed:
         why = (
             f"method {method} of Problem {problem} takes {', '.join(map(str, allowed))}, "
-            f"got {value!r}"
+            f"got {quote(value)}"
         )
     if why is not None:
         raise OptionError(name, why)

@@ -85,6 +85,7 @@ from .campaign_grid import (
 )
 from .campaign_table import COLUMNS, KEY, read_table, tidy, write_table
 from .model import Instance, generate, load
+from .model.quoting import quote
 from .solvers import Result, solve
 
 __all__ = [
@@ -193,7 +194,7 @@ def check_output(path: str | os.PathLike[str]) -> Path:
     if out.suffix.lower() not in (".csv", ".parquet"):
         raise GridError(f"{out}: the output must end in .csv or .parquet")
     if not out.parent.is_dir():
-        raise GridError(f"{out}: folder {str(out.parent)!r} does not exist")
+        raise GridError(f"{out}: folder {quote(str(out.parent))} does not exist")
     if out.is_dir():
         raise GridError(f"{out}: is a folder, not a file")
     if out.suffix.lower() == ".parquet":
@@ -294,7 +295,7 @@ def _execute(
         try:
             client = Client(scheduler, timeout="30s")
         except (OSError, TimeoutError, ValueError) as exc:
-            raise GridError(f"--scheduler: cannot reach {scheduler!r} ({exc})") from None
+            raise GridError(f"--scheduler: cannot reach {quote(scheduler)} ({exc})") from None
         with client:
             futures = client.map(run_one, todo, pure=False)
             for future in dask_completed(futures):

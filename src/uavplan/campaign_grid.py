@@ -23,6 +23,7 @@ from typing import Any
 from .model import DATASET_PARAMETERS, InstanceError, ParameterError, Parameters, generate, load
 from .model.files import read_input
 from .model.nesting import NestingError, parse_bounded
+from .model.quoting import cut
 from .solvers import registry
 
 if sys.version_info >= (3, 11):
@@ -56,11 +57,18 @@ Check = Callable[[Any], str | None]
 
 
 def shown(value: Any) -> str:
-    """``value`` as a grid file spells it (``true``, ``"20"``, ``[16, 8]``, ``nan``)."""
+    """``value`` as a grid file spells it (``true``, ``"20"``, ``[16, 8]``, ``nan``), cut to
+    :data:`~uavplan.model.quoting.QUOTED` characters."""
+    return cut(_spelt(value))
+
+
+def _spelt(value: Any) -> str:
     if isinstance(value, float) and not math.isfinite(value):
         return str(value)
+    if isinstance(value, str):
+        value = cut(value)  # before it is escaped: the message shows only its start
     if isinstance(value, list):
-        return "[" + ", ".join(map(shown, value)) + "]"
+        return "[" + ", ".join(map(_spelt, value[:8])) + (", ...]" if len(value) > 8 else "]")
     return json.dumps(value, ensure_ascii=False, default=str)
 
 

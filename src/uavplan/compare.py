@@ -27,6 +27,7 @@ from typing import TYPE_CHECKING, Any
 from .heuristics import WEIGHT_ROWS, HeuristicResult, run_heuristic
 from .model import Instance, Turning
 from .model.option_error import OptionError
+from .model.quoting import quote
 from .solvers import CertificationError, FrontPoint, Result, eq14_weights, same_length, solve
 from .solvers.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
 from .solvers.registry import METHODS, options_of
@@ -176,11 +177,11 @@ def _refuse(
 ) -> None:
     """Refuse what :func:`compare` cannot run, with the registry's words (OptionError)."""
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
-        raise OptionError("seeds", f"must be at least 1, got {seeds!r}")
+        raise OptionError("seeds", f"must be at least 1, got {quote(seeds)}")
     heuristics = [m.name for m in METHODS if m.problem == 1 and not m.exact]
     for entry in entries:
         if entry.method not in heuristics:
-            raise OptionError("entries", f"unknown heuristic {entry.method!r}")
+            raise OptionError("entries", f"unknown heuristic {quote(entry.method)}")
     for name, value in (
         ("preference", preference),
         ("generations", generations),

@@ -369,6 +369,54 @@ def _deep_cases() -> list[Case]:
     ]  # fmt: skip
 
 
+BIG = 2_000_000
+"""Characters of the value in the documents whose errors must not quote it whole."""
+
+
+def _big_certificate(doc: dict) -> None:
+    doc["format"] = "o" * BIG
+
+
+def _big_run(folder: Path) -> None:
+    import json
+
+    doc = {"format": "uavplan.library-run", "version": 1, "method": "m", "instance": "i" * BIG,
+           "runtime_s": 1, "paths": [[0, 1]]}  # fmt: skip
+    (folder / "r.json").write_text(json.dumps(doc), encoding="utf-8")
+
+
+def _big_cases() -> list[Case]:
+    """A 2 MB value at every reader that quotes a bad value: each line stays short (the
+    test asserts every case's line is at most ``LINE`` characters)."""
+    x = "x" * BIG
+    cell = "x" * 100_000  # below the csv module's field limit, which stops a longer one
+    return [
+        Case(f"a 2 MB value in {what}", args, 2, f"uavplan: error: {blamed}", setup)
+        for what, args, blamed, setup in [
+            ("a certificate", ["verify", "c.json"], "c.json: field format: ",
+             _certificate(_big_certificate)),
+            ("a run file", ["library", "score", "--methods", "--runs", "r.json"],
+             "r.json: instance: ", _big_run),
+            ("a grid", ["bench", "g.toml"], "g.toml: methods: ",
+             _deep_file("g.toml", lambda d: f'methods = "{x}"\n')),
+            ("an own CSV cell", ["check", "bad.csv", "--path", "0,326"],
+             "bad.csv: row 17: field 'x': not a number: ", _row(5, 1, cell)),
+            ("an own CSV header line", ["check", "bad.csv", "--path", "0,326"],
+             "bad.csv: row 3: ", _header("", "", extra=f"# {x} = 1")),
+            ("a contest CSV cell", ["check", "c.csv", "--params", "dataset1", "--path", "0,1"],
+             "c.csv: row 1: field 'x': not a number: ",
+             _deep_file("c.csv", lambda d: f"0,{cell},0,0,A点,0\n")),
+            ("--path (100 kB)", ["check", "dataset1", "--path", "," * 100_000], "--path: ",
+             None),
+        ]
+    ]  # fmt: skip
+
+
+LINE = 1100
+"""The longest stderr line any case may print (:data:`uavplan.cli.failures.MAX_LINE`, and the
+prefix)."""
+
+
 CASES: list[Case] = [
     # input that crashed
     Case("an id of 1e30", ["check", "bad.csv", "--path", "0,326"], 2,
@@ -489,6 +537,7 @@ CASES: list[Case] = [
          _fifo),
     *_fifo_cases(),
     *_deep_cases(),
+    *_big_cases(),
     Case("a duplicate header key", ["solve", "bad.csv"], 2,
          "uavplan: error: bad.csv: row 8: field 'theta': duplicate header key 'theta'",
          _header("", "", extra="# theta = 20.0")),

@@ -40,6 +40,7 @@ from typing import Any, TextIO
 from ..model import InstanceError, ParameterError
 from ..model.files import OutputError
 from ..model.option_error import OptionError
+from ..model.quoting import cut
 from ..solvers import CertificationError, CheckerRejected
 from ..solvers.certificate import CertificateError
 from .usage import UsageError
@@ -165,8 +166,14 @@ def exit_code(exc: BaseException, received: int | None) -> tuple[int, str | None
     )
 
 
+MAX_LINE = 1000
+"""The most characters of an exception's message on the stderr line. Messages quote input
+through :func:`~uavplan.model.quoting.quote`, a few dozen characters at each place; this bounds
+what other code (a schema validator, a library) puts in its message."""
+
+
 def _one_line(exc: BaseException) -> str:
-    return " ".join(str(exc).split())
+    return cut(" ".join(str(exc).split()), MAX_LINE)
 
 
 @contextmanager

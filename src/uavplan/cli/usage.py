@@ -18,6 +18,7 @@ from ..model.files import check_target
 from ..model.io import REQUIRED_PARAMETERS, STDIN, loads
 from ..model.option_error import OptionError
 from ..model.own_format import own_text
+from ..model.quoting import quote
 from ..model.strict_json import dumps as strict_dumps
 from ..solvers.options import OPTIONS
 
@@ -104,7 +105,7 @@ def turning_of(args: argparse.Namespace, instance: Instance | None) -> Turning |
     default = 200.0 if instance is None else instance.params.turning_radius
     radius = default if args.radius is None else args.radius
     if not (math.isfinite(radius) and radius > 0):
-        raise UsageError(f"--radius: must be a positive number of metres, got {args.radius!r}")
+        raise UsageError(f"--radius: must be a positive number of metres, got {quote(args.radius)}")
     heading = None
     text = args.heading_at_a
     if text is not None and text.strip().lower() != "free":
@@ -113,7 +114,7 @@ def turning_of(args: argparse.Namespace, instance: Instance | None) -> Turning |
         except ValueError:
             heading = ()
         if len(heading) != 3 or not all(math.isfinite(x) for x in heading):
-            raise UsageError(f"--heading-at-a: expected free or X,Y,Z, got {text!r}")
+            raise UsageError(f"--heading-at-a: expected free or X,Y,Z, got {quote(text)}")
         if not any(heading):
             raise UsageError("--heading-at-a: the heading must not be the zero vector")
     return Turning(radius, heading, args.turn_model or "geometric")  # type: ignore[arg-type]
@@ -130,9 +131,9 @@ def reliability_of(args: argparse.Namespace, instance: Instance | None) -> Relia
     )
     cap = (5.0 if prm is None else prm.failure_cap) if cap_flag is None else cap_flag
     if not (math.isfinite(success) and 0.0 < success <= 1.0):
-        raise UsageError(f"--success: must be a probability in (0, 1], got {success_flag!r}")
+        raise UsageError(f"--success: must be a probability in (0, 1], got {quote(success_flag)}")
     if not (math.isfinite(cap) and cap >= 0.0):
-        raise UsageError(f"--cap: must be an error >= 0, got {cap_flag!r}")
+        raise UsageError(f"--cap: must be an error >= 0, got {quote(cap_flag)}")
     return Reliability(success, cap)
 
 
@@ -142,7 +143,7 @@ def parse_weights(text: str) -> tuple[float, ...]:
         return tuple(float(x) for x in text.split(","))
     except ValueError:
         raise UsageError(
-            f"--weights: expected three numbers >= 0 as Q1,Q2,Q3, got {text!r}"
+            f"--weights: expected three numbers >= 0 as Q1,Q2,Q3, got {quote(text)}"
         ) from None
 
 
@@ -151,9 +152,11 @@ def parse_path(text: str) -> list[int]:
     try:
         path = [int(p) for p in text.split(",") if p.strip()]
     except ValueError:
-        raise UsageError(f"--path: expected comma-separated point numbers, got {text!r}") from None
+        raise UsageError(
+            f"--path: expected comma-separated point numbers, got {quote(text)}"
+        ) from None
     if not path:
-        raise UsageError(f"--path: expected comma-separated point numbers, got {text!r}")
+        raise UsageError(f"--path: expected comma-separated point numbers, got {quote(text)}")
     return path
 
 

@@ -32,6 +32,7 @@ from importlib import resources
 from typing import Any
 
 from ..model import DATASET_PARAMETERS, Instance, generate
+from ..model.quoting import quote
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -158,13 +159,13 @@ def definition_from(table: Any, where: str) -> Definition:
     }
     for key, ok in checks.items():
         if not ok:
-            raise LibraryError(f"{where}.{key}: invalid value {table[key]!r}")
+            raise LibraryError(f"{where}.{key}: invalid value {quote(table[key])}")
     settings = {k: table[k] for k in KEYS if k != "name"}
     settings["area_km"] = (float(sides[0]), float(sides[-1]))
     expected = name_of(**settings)
     if table["name"] != expected:
         raise LibraryError(
-            f"{where}.name: {table['name']!r} is not {expected!r}, its settings' name"
+            f"{where}.name: {quote(table['name'])} is not {quote(expected)}, its settings' name"
         )
     return Definition(name=table["name"], **settings)
 
@@ -177,7 +178,7 @@ def definitions() -> dict[str, Definition]:
     for i, table in enumerate(tomllib.loads(text).get("instance", []), start=1):
         d = definition_from(table, f"{DEFINITIONS}: instance[{i}]")
         if d.name in out:
-            raise LibraryError(f"{DEFINITIONS}: instance[{i}].name: {d.name!r} appears twice")
+            raise LibraryError(f"{DEFINITIONS}: instance[{i}].name: {quote(d.name)} appears twice")
         out[d.name] = d
     return out
 
@@ -206,7 +207,7 @@ def definition(name: str) -> Definition:
         return definitions()[name]
     except KeyError:
         raise LibraryError(
-            f"{name!r} is not a library instance (uavplan library list names them)"
+            f"{quote(name)} is not a library instance (uavplan library list names them)"
         ) from None
 
 

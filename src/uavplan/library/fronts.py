@@ -35,6 +35,7 @@ from importlib import resources
 
 from .. import __version__
 from ..model import Instance
+from ..model.quoting import quote
 from ..solvers import CertificationError, Status, same_length, solve
 from ..solvers.certificate import instance_digest
 from .catalogue import Definition, LibraryError, definition, definitions
@@ -204,7 +205,7 @@ def parse_table(text: str, where: str = FRONTS) -> list[StoredFront]:
                 f["points"].append(StoredPoint(k, length, path))
         except ValueError:
             raise LibraryError(
-                f"{where}: line {line}: {col}: invalid value {cell[col]!r}"
+                f"{where}: line {line}: {col}: invalid value {quote(cell[col])}"
             ) from None
     return [
         StoredFront(name, problem, tuple(f["points"]), f["by"], f["version"], f["sha"])
@@ -236,11 +237,11 @@ def front(name: str, problem: int = 1) -> StoredFront:
     """
     definition(name)
     if problem not in PROBLEMS:
-        raise LibraryError(f"problem: expected 1, 2 or 3, got {problem!r}")
+        raise LibraryError(f"problem: expected 1, 2 or 3, got {quote(problem)}")
     try:
         return stored()[(name, problem)]
     except KeyError:
-        raise LibraryError(f"{FRONTS}: no Problem {problem} front of {name!r}") from None
+        raise LibraryError(f"{FRONTS}: no Problem {problem} front of {quote(name)}") from None
 
 
 def differences(old: Iterable[StoredFront], new: Iterable[StoredFront]) -> list[str]:

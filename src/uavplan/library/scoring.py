@@ -46,6 +46,7 @@ from ..heuristics import HEURISTICS, run_heuristic
 from ..model import Instance, check
 from ..model.files import read_input
 from ..model.nesting import NestingError
+from ..model.quoting import quote
 from ..model.strict_json import loads as strict_loads
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
@@ -138,35 +139,35 @@ def read_run(path: str | Path) -> UserRun:
         if key not in doc:
             raise bad(key, "missing")
     if doc["format"] != RUN_FORMAT:
-        raise bad("format", f"expected {RUN_FORMAT!r}, got {doc['format']!r}")
+        raise bad("format", f"expected {quote(RUN_FORMAT)}, got {quote(doc['format'])}")
     if doc["version"] != 1 or not _whole(doc["version"]):
-        raise bad("version", f"expected 1, got {doc['version']!r}")
+        raise bad("version", f"expected 1, got {quote(doc['version'])}")
     if not isinstance(doc["method"], str) or not doc["method"].strip():
-        raise bad("method", f"expected a non-empty name, got {doc['method']!r}")
+        raise bad("method", f"expected a non-empty name, got {quote(doc['method'])}")
     if not isinstance(doc["instance"], str):
-        raise bad("instance", f"expected a library name, got {doc['instance']!r}")
+        raise bad("instance", f"expected a library name, got {quote(doc['instance'])}")
     try:
         definition(doc["instance"])
     except LibraryError as exc:
         raise bad("instance", str(exc)) from None
     problem = doc.get("problem", 1)
     if not _whole(problem) or problem not in SCORE_PROBLEMS:
-        raise bad("problem", f"expected 1 or 2, got {problem!r}")
+        raise bad("problem", f"expected 1 or 2, got {quote(problem)}")
     seed = doc.get("seed")
     if seed is not None and not (_whole(seed) and seed >= 0):
-        raise bad("seed", f"expected a non-negative integer or null, got {seed!r}")
+        raise bad("seed", f"expected a non-negative integer or null, got {quote(seed)}")
     runtime = doc["runtime_s"]
     if isinstance(runtime, bool) or not isinstance(runtime, (int, float)) or not runtime >= 0:
-        raise bad("runtime_s", f"expected a number of seconds >= 0, got {runtime!r}")
+        raise bad("runtime_s", f"expected a number of seconds >= 0, got {quote(runtime)}")
     paths = doc["paths"]
     if not isinstance(paths, list):
-        raise bad("paths", f"expected a list of paths, got {paths!r}")
+        raise bad("paths", f"expected a list of paths, got {quote(paths)}")
     for i, p in enumerate(paths):
         if not isinstance(p, list) or len(p) < 2:
             raise bad(f"paths[{i}]", "expected a list of at least two point numbers (A ... B)")
         for j, v in enumerate(p):
             if not _whole(v):
-                raise bad(f"paths[{i}][{j}]", f"expected a point number, got {v!r}")
+                raise bad(f"paths[{i}][{j}]", f"expected a point number, got {quote(v)}")
     return UserRun(
         doc["method"],
         doc["instance"],
@@ -329,12 +330,14 @@ def score(
         If a path beats a certified front.
     """
     if problem not in SCORE_PROBLEMS:
-        raise LibraryError(f"problem: expected 1 or 2, got {problem!r}")
+        raise LibraryError(f"problem: expected 1 or 2, got {quote(problem)}")
     for m in methods:
         if m not in HEURISTICS:
-            raise LibraryError(f"method: unknown heuristic {m!r} (known: {', '.join(HEURISTICS)})")
+            raise LibraryError(
+                f"method: unknown heuristic {quote(m)} (known: {', '.join(HEURISTICS)})"
+            )
     if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
-        raise LibraryError(f"seeds: expected a positive integer, got {seeds!r}")
+        raise LibraryError(f"seeds: expected a positive integer, got {quote(seeds)}")
     for name, value in (("generations", generations), ("population", population)):
         if value is not None and not any(name in options_of(1, m, None) for m in methods):
             raise LibraryError(f"{name}: applies only to the GAs, and none is run")

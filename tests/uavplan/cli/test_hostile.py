@@ -5,7 +5,7 @@ import shutil
 
 import pytest
 
-from hostile import CASES, run
+from hostile import CASES, LINE, run
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
@@ -16,7 +16,8 @@ def test_each_case_has_its_exit_code_and_one_line(case, tmp_path):
         pytest.skip("needs setpriv to drop the privilege of overriding file permissions")
     got = run(case, tmp_path)
     assert got.code == case.code, (got.first, got.out[:200])
-    assert got.first.startswith(case.stderr), got.first
+    assert got.first.startswith(case.stderr), got.first[:300]
+    assert len(got.first) <= LINE, got.first[:300]
     assert not got.traceback
     if case.close_stdout:  # the reader has gone: nothing to say, and nobody to say it to
         assert got.lines == 0, got.first
