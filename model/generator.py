@@ -56,6 +56,9 @@ HEIGHT = 10_000.0
 MAX_SIDE_KM = MAX_COORDINATE / 1000.0
 """The longest side (km): B's coordinate ``x`` is the side in metres."""
 
+MAX_ZONES = 100_000
+"""The most no-fly zones a generated instance may have."""
+
 
 def generate(
     area_km: float | tuple[float, float] = 100.0,
@@ -160,8 +163,8 @@ def _checked_zones(zones: int, zone_radius: tuple[float, float] | None) -> tuple
     given without zones (a :class:`ParameterError`)."""
     if isinstance(zones, bool) or not isinstance(zones, (int, np.integer)) or zones < 0:
         raise ParameterError("zones", f"must be a non-negative integer, got {quote(zones)}")
-    if zones > 100_000:
-        raise ParameterError("zones", f"at most 100000, got {quote(zones)}")
+    if zones > MAX_ZONES:
+        raise ParameterError("zones", f"at most {MAX_ZONES}, got {quote(zones)}")
     if zone_radius is None:
         return ZONE_RADIUS
     if not zones:

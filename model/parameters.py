@@ -132,6 +132,15 @@ class Parameters:
         return asdict(self)
 
 
+def parameter_issue(name: str, value: float) -> str | None:
+    """Why the finite-or-not number ``value`` cannot be parameter ``name`` (its range in
+    :data:`RANGES`), or ``None``; the command line checks a parameter flag with it."""
+    if not math.isfinite(value):
+        return f"must be finite, got {quote(value)}"
+    low, high, unit = RANGES[name]
+    return _range_issue(name, value, low, high, unit)
+
+
 def _range_issue(name: str, value: float, low: float, high: float, unit: str) -> str | None:
     """Why ``value`` lies outside ``[low, high]`` (``(0, high]`` for the success probability
     and the radius), or ``None``."""

@@ -2,6 +2,13 @@
 
 The registry (:mod:`uavplan.solvers.registry`) says which method takes which option; this table
 says what each option is and which values it accepts. The CLI builds its flags from it.
+
+A numeric option's accepted values are an :class:`Interval` (scikit-learn's
+``_parameter_constraints`` do the same), which both refuses a value and tells a test where the
+range ends. :data:`COMMAND_OPTIONS` declares, the same way, the numbers the commands take that
+are no option of :func:`uavplan.solve` (``compare --seeds``, ``bench --workers``, ``check
+--simulate``); the command line checks every numeric flag against one of the two tables before
+it runs anything (:func:`uavplan.cli.parser.refuse_out_of_range`).
 """
 
 from __future__ import annotations
@@ -10,6 +17,11 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
+
+from ..model.accepted_input import MAX_RADIUS
+from ..model.generator import MAX_SIDE_KM, MAX_ZONES
+from ..model.quoting import quote
+from ..model.reliability import MAX_FLIGHTS
 
 BACKEND_NAMES = ("highs", "ortools-scip", "ortools-cpsat", "cvxpy")
 """MILP backends (:mod:`uavplan.solvers.backends`)."""
@@ -33,6 +45,10 @@ ASTAR_WEIGHTS = (0.5, 1.0, 1.0)
 GA_PREFERENCE, GA_POPULATION, GA_GENERATIONS = 0.5, 60, 200
 """The GAs' preference α, population size and number of generations when none are given."""
 
+MAX_POPULATION, MAX_GENERATIONS, MAX_SEEDS = 1_000_000, 1_000_000_000, 100_000
+"""The largest GA population (its paths are held in memory at once), number of generations,
+and number of seeds a command runs: beyond them a run could only exhaust the machine."""
+
 
 # ----------------------------------------------------------------------------- validators
 
@@ -45,25 +61,86 @@ def _integer(value: Any) -> bool:
     return not isinstance(value, bool) and isinstance(value, int)
 
 
-def _positive_seconds(value: Any) -> str | None:
-    if not (_number(value) and math.isfinite(value) and value > 0):
-        return f"must be a positive number of seconds, got {value!r}"
-    return None
+@dataclass(frozen=True)
+class Interval:
+    """The numbers from ``low`` to ``high`` (``None``: unbounded that way), as a check.
 
+    Attributes
+    ----------
+    integer
+        Whether only integers are accepted (else any finite number; never a boolean).
+    low, high
+        The ends; each belongs to the interval unless ``open_low`` / ``open_high``.
+    noun
+        What a value must be, in a refusal that names the end it passed: ``must be an
+        integer >= 3, got 0``; ``None``: ``must be at least 1, got 0``.
+    what
+        The whole refusal instead, e.g. ``must be a positive number of seconds``.
+    """
 
-def _open_unit(value: Any) -> str | None:
-    if not (_number(value) and 0.0 < value < 1.0):
-        return f"α must lie strictly between 0 and 1, got {value!r}"
-    return None
+    integer: bool
+    low: float | None = None
+    high: float | None = None
+    open_low: bool = False
+    open_high: bool = False
+    noun: str | None = None
+    what: str | None = None
 
-
-def _at_least(least: int, what: str) -> Callable[[Any], str | None]:
-    def check(value: Any) -> str | None:
-        if not (_integer(value) and value >= least):
-            return f"must be {what} >= {least}, got {value!r}"
+    def __call__(self, value: Any) -> str | None:
+        """Why ``value`` is refused, or ``None``."""
+        if self.integer:
+            ok = _integer(value) or (hasattr(value, "__index__") and not isinstance(value, bool))
+        else:
+            ok = _number(value) and math.isfinite(value)
+        if not ok:
+            return f"{self.words()}, got {quote(value)}"
+        if self.low is not None and not (value > self.low if self.open_low else value >= self.low):
+            return f"{self.words(high=False)}, got {quote(value)}"
+        if self.high is not None and not (
+            value < self.high if self.open_high else value <= self.high
+        ):
+            return f"{self.words(low=False)}, got {quote(value)}"
         return None
 
-    return check
+    def words(self, *, low: bool = True, high: bool = True) -> str:
+        """What the interval accepts, as a refusal says it: the ``low`` end, the ``high``
+        end, or both (the default)."""
+        if self.what is not None:
+            return self.what
+        ends = []
+        if low and self.low is not None:
+            ends.append(
+                (
+                    ">" if self.open_low else ">=",
+                    "more than" if self.open_low else "at least",
+                    self.low,
+                )
+            )
+        if high and self.high is not None:
+            ends.append(
+                (
+                    "<" if self.open_high else "<=",
+                    "less than" if self.open_high else "at most",
+                    self.high,
+                )
+            )
+        if self.noun is None:
+            return "must be " + " and ".join(f"{word} {_shown(end)}" for _, word, end in ends)
+        return f"must be {self.noun} " + " and ".join(f"{op} {_shown(end)}" for op, _, end in ends)
+
+
+def _shown(end: float) -> str:
+    return str(int(end)) if float(end).is_integer() and abs(end) < 1e15 else f"{end:g}"
+
+
+def _at_least(least: int, noun: str | None, most: int | None = None) -> Interval:
+    return Interval(True, least, most, noun=noun)
+
+
+_positive_seconds = Interval(False, 0.0, open_low=True, what="must be a positive number of seconds")
+_open_unit = Interval(
+    False, 0.0, 1.0, open_low=True, open_high=True, what="α must lie strictly between 0 and 1"
+)
 
 
 def _weights(value: Any) -> str | None:
@@ -167,9 +244,9 @@ OPTIONS: dict[str, Option] = {
                "prob1)", _at_least(0, "a number of corrections"), flag="--budget"),
         Option("seed", "random seed of a GA", _at_least(0, "an integer"), default=0,
                flag="--seed"),
-        Option("generations", "GA generations", _at_least(1, "an integer"),
+        Option("generations", "GA generations", _at_least(1, "an integer", MAX_GENERATIONS),
                default=GA_GENERATIONS, flag="--generations"),
-        Option("population", "GA population size", _at_least(3, "an integer"),
+        Option("population", "GA population size", _at_least(3, "an integer", MAX_POPULATION),
                default=GA_POPULATION, flag="--population"),
         Option("on_generation", "GA: called with each generation's statistics", _callable),
         Option("weights", "(q1, q2, q3) of the improved sparse A*'s cost q1·R + q2·S + q3·h",
@@ -183,3 +260,40 @@ OPTIONS: dict[str, Option] = {
     )
 }  # fmt: skip
 """Every option of :func:`uavplan.solve`, by keyword."""
+
+
+COMMAND_OPTIONS: dict[str, Option] = {
+    o.name: o
+    for o in (
+        Option("seeds", "GA seeds 0..N-1 a command runs", _at_least(1, None, MAX_SEEDS),
+               flag="--seeds"),
+        Option("workers", "local worker processes of a campaign", _at_least(1, None),
+               flag="--workers"),
+        Option("simulate", "Problem 3: seeded random flights to compare with the exact "
+               "probability", Interval(True, 1, MAX_FLIGHTS,
+                                       what=f"must be between 1 and {MAX_FLIGHTS} flights"),
+               flag="--simulate"),
+        Option("radius", "Problem 2: minimum turning radius in metres",
+               Interval(False, 0.0, MAX_RADIUS, open_low=True,
+                        what="must be a positive number of metres at most "
+                        f"{MAX_RADIUS:g}"), flag="--radius"),
+        Option("success", "Problem 3: the probability that a correction succeeds",
+               Interval(False, 0.0, 1.0, open_low=True,
+                        what="must be a probability in (0, 1]"), flag="--success"),
+        Option("cap", "Problem 3: a failed correction leaves min(error, cap)",
+               Interval(False, 0.0, what="must be an error >= 0"), flag="--cap"),
+        Option("area_km", "generate: a side of the area in km",
+               Interval(False, 0.0, MAX_SIDE_KM, open_low=True), flag="--area-km"),
+        Option("density", "generate: correction points per km²", Interval(False, 0.0),
+               flag="--density"),
+        Option("vertical_share", "generate: the share of vertical correction points",
+               Interval(False, 0.0, 1.0), flag="--vertical-share"),
+        Option("unreliable_share", "generate: the share of unreliable points",
+               Interval(False, 0.0, 1.0), flag="--unreliable-share"),
+        Option("zones", "generate: the number of no-fly zones", Interval(True, 0, MAX_ZONES),
+               flag="--zones"),
+        Option("zone_radius", "generate: the range of the zones' radii (m)",
+               Interval(False, 0.0, open_low=True), flag="--zone-radius"),
+    )
+}  # fmt: skip
+"""The numeric options of the commands that are no option of :func:`uavplan.solve`, by name."""

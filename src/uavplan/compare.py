@@ -29,7 +29,7 @@ from .model import Instance, Turning
 from .model.option_error import OptionError
 from .model.quoting import quote
 from .solvers import CertificationError, FrontPoint, Result, eq14_weights, same_length, solve
-from .solvers.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
+from .solvers.options import COMMAND_OPTIONS, GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
 from .solvers.registry import METHODS, options_of
 
 if TYPE_CHECKING:
@@ -176,8 +176,9 @@ def _refuse(
     turning: Any,
 ) -> None:
     """Refuse what :func:`compare` cannot run, with the registry's words (OptionError)."""
-    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
-        raise OptionError("seeds", f"must be at least 1, got {quote(seeds)}")
+    why = COMMAND_OPTIONS["seeds"].refuse(seeds)
+    if why is not None:
+        raise OptionError("seeds", why)
     heuristics = [m.name for m in METHODS if m.problem == 1 and not m.exact]
     for entry in entries:
         if entry.method not in heuristics:

@@ -45,7 +45,7 @@ from .failures import (
     report,
     silence_stdout,
 )
-from .parser import build_parser, declared_files, joined_values
+from .parser import build_parser, declared_files, joined_values, refuse_out_of_range
 from .usage import UsageError
 
 COMMANDS = {
@@ -73,6 +73,7 @@ def main(argv: list[str] | None = None) -> int:
                 args = parser.parse_args(joined_values(argv))
                 # Before anything is read or written: no output may replace an input.
                 refuse_overlap(*declared_files(parser, args))
+                refuse_out_of_range(parser, args)
                 code = COMMANDS[args.command](args)
                 sys.stdout.flush()
             return code

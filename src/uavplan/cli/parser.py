@@ -18,11 +18,19 @@ from ..model import DATASET_PARAMETERS, TURN_MODELS
 from ..model.formulation.names import COLUMN_STEMS, ROW_STEMS
 from ..model.generator import CONTEST_DENSITY, CONTEST_UNRELIABLE_SHARE
 from ..model.io import REQUIRED_PARAMETERS
+from ..model.parameters import parameter_issue
 from ..solvers import registry
 from ..solvers.model_export import EXPORT_OBJECTIVES, EXPORT_PROBLEMS
-from ..solvers.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
+from ..solvers.options import (
+    COMMAND_OPTIONS,
+    GA_GENERATIONS,
+    GA_POPULATION,
+    GA_PREFERENCE,
+    OPTIONS,
+    Option,
+)
 from .failures import NOT_PROVED
-from .usage import Parser
+from .usage import Parser, UsageError
 
 LIST_FLAGS = ("--path", "--heading-at-a", "--weights")
 """Flags whose value is a comma-separated list, which may start with a minus sign."""
@@ -108,6 +116,50 @@ def declared_files(
             except (OSError, ValueError):  # a name no file can have: its reader says so
                 continue
     return inputs, outputs
+
+
+def _parameter(name: str) -> Option:
+    return Option(name, f"the parameter {name}", lambda value: parameter_issue(name, value))
+
+
+NUMBERS: dict[str, Option] = {
+    **{name: _parameter(name) for name in REQUIRED_PARAMETERS},
+    **COMMAND_OPTIONS,
+    **OPTIONS,
+}
+"""The accepted values of every numeric flag, by its ``dest``: the options of
+:func:`uavplan.solve`, the commands' own (:data:`~uavplan.solvers.options.COMMAND_OPTIONS`)
+and the instance parameters. :func:`build_parser` gives each numeric flag its entry."""
+
+
+def _declare_numbers(parser: argparse.ArgumentParser) -> None:
+    """Give every numeric flag of ``parser`` and its subcommands its :data:`NUMBERS` entry
+    (a flag with choices is checked by them)."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                _declare_numbers(sub)
+        elif action.type in (int, float) and not action.choices:
+            action.accepts = NUMBERS[action.dest]  # type: ignore[attr-defined]
+
+
+def refuse_out_of_range(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """Refuse, before the command runs, a numeric flag's value out of its declared range.
+
+    Raises
+    ------
+    UsageError
+        Naming the flag and the accepted values.
+    """
+    for action in chosen_actions(parser, args):
+        accepts: Option | None = getattr(action, "accepts", None)
+        value = getattr(args, action.dest, None)
+        if accepts is None or value is None or value == action.default:
+            continue
+        for v in value if isinstance(value, list) else [value]:
+            why = accepts.refuse(v)
+            if why is not None:
+                raise UsageError(f"{action.option_strings[-1]}: {why}")
 
 
 DESCRIPTION = (
@@ -598,4 +650,5 @@ def build_parser() -> argparse.ArgumentParser:
         add(sub)
     for command in sub.choices.values():
         _add_debug(command)
+    _declare_numbers(parser)
     return parser

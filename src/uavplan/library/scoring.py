@@ -50,6 +50,7 @@ from ..model.quoting import quote
 from ..model.strict_json import loads as strict_loads
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
+from ..solvers.options import COMMAND_OPTIONS, OPTIONS
 from ..solvers.registry import options_of
 from .catalogue import LibraryError, definition, definitions
 from .fronts import StoredFront, front
@@ -336,11 +337,15 @@ def score(
             raise LibraryError(
                 f"method: unknown heuristic {quote(m)} (known: {', '.join(HEURISTICS)})"
             )
-    if isinstance(seeds, bool) or not isinstance(seeds, int) or seeds < 1:
-        raise LibraryError(f"seeds: expected a positive integer, got {quote(seeds)}")
+    why = COMMAND_OPTIONS["seeds"].refuse(seeds)
+    if why is not None:
+        raise LibraryError(f"seeds: {why}")
     for name, value in (("generations", generations), ("population", population)):
         if value is not None and not any(name in options_of(1, m, None) for m in methods):
             raise LibraryError(f"{name}: applies only to the GAs, and none is run")
+        why = None if value is None else OPTIONS[name].refuse(value)
+        if why is not None:
+            raise LibraryError(f"{name}: {why}")
     chosen = list(definitions()) if names is None else list(names)
     for name in chosen:
         definition(name)

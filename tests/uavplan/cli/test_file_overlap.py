@@ -8,24 +8,9 @@ import os
 from pathlib import Path
 
 import pytest
+from commands import COMMANDS
 
-from uavplan.cli.parser import build_parser, flag_name
-
-
-def _commands(
-    parser: argparse.ArgumentParser, path: tuple[str, ...] = ()
-) -> list[tuple[tuple[str, ...], argparse.ArgumentParser]]:
-    """Every (sub)command of ``parser`` that runs, with the words that name it."""
-    found = []
-    for action in parser._actions:
-        if isinstance(action, argparse._SubParsersAction):
-            for name, sub in action.choices.items():
-                inner = _commands(sub, (*path, name))
-                found += inner or [((*path, name), sub)]
-    return found
-
-
-COMMANDS = _commands(build_parser())
+from uavplan.cli.parser import flag_name
 
 
 def _pairs() -> list[tuple[tuple[str, ...], argparse.Action, argparse.Action, list]]:

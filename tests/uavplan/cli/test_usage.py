@@ -116,7 +116,7 @@ BAD_INPUT = [
     (["solve", "--problem", "2", "--heading-at-a", "0,0,0"], "must not be the zero vector"),
     (["solve", "--problem", "3", "--success", "1.5"], "--success: must be a probability"),
     (["solve", "--problem", "3", "--cap", "-1"], "--cap: must be an error >= 0"),
-    (["solve", "--delta", "0"], "field 'delta': must be positive"),
+    (["solve", "--delta", "0"], "--delta: must be positive"),
     (["solve", "--plot", "nowhere/f.png"], "folder 'nowhere' does not exist"),
     (["solve", "--plot", "f.eps"], "f.eps: the file name must end in .png or .svg or .pdf"),
     (["solve", "--problem", "3", "--plot", "f.jpg"], "the file name must end in .png or .svg"),
