@@ -203,6 +203,12 @@ def _file(name: str, data: bytes = b"keep\n") -> Callable[[Path], None]:
     return lambda folder: (folder / name).write_bytes(data)
 
 
+def _grid_instance(folder: Path) -> None:
+    """A grid naming an own-CSV instance file, i.csv (data set 2)."""
+    _write(folder, "i.csv", _lines())
+    _grid('methods = ["label"]\n\n[[instances]]\nname = "i.csv"\n')(folder)
+
+
 def _no_chain(folder: Path) -> None:
     """Data set 2 with δ so large that no leg fits any limit: a valid instance, no path."""
     _header("# delta = 0.001", "# delta = 100.0")(folder)
@@ -478,6 +484,9 @@ CASES: list[Case] = [
     Case("bench grid.toml -o grid.toml", ["bench", "grid.toml", "-o", "grid.toml"], 2,
          "uavplan: error: grid.toml: -o/--output is the grid grid.toml", _grid(ONE_RUN),
          untouched=["grid.toml"]),
+    Case("bench -o onto an instance the grid names", ["bench", "grid.toml", "-o", "i.csv"], 2,
+         "uavplan: error: i.csv: -o/--output is the instance file i.csv", _grid_instance,
+         untouched=["i.csv", "grid.toml"]),
     # check --path
     Case("check --path ''", ["check", "dataset2", "--path", ""], 2,
          "uavplan: error: --path: expected comma-separated point numbers, got ''"),

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
+from ..model.files import refuse_overlap
 from .usage import UsageError, writable
 
 
@@ -19,6 +21,11 @@ def run(args: argparse.Namespace) -> int:
     writable(output, ".csv", ".parquet")
     try:
         runs = read_grid(grid)
+        # The grid's instance files are inputs too, known once the grid is read.
+        files = sorted(
+            {r.source for r in runs if r.source is not None and os.path.isfile(r.source)}
+        )
+        refuse_overlap([("instance file", f) for f in files], [("-o/--output", output)])
         table = run_campaign(
             runs, output, workers=args.workers, scheduler=args.scheduler, progress=not args.quiet
         )
