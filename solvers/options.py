@@ -146,7 +146,7 @@ _open_unit = Interval(
 def _weights(value: Any) -> str | None:
     ok = isinstance(value, Sequence) and len(value) == 3
     if not (ok and all(_number(q) and math.isfinite(q) and q >= 0 for q in value)):
-        return f"expected three numbers >= 0 as Q1,Q2,Q3, got {value!r}"
+        return f"expected three numbers >= 0 as Q1,Q2,Q3, got {quote(value)}"
     return None
 
 
@@ -159,7 +159,7 @@ def _paths(value: Any) -> str | None:
         if not all(
             _integer(p) or (hasattr(p, "__index__") and not isinstance(p, bool)) for p in path
         ):
-            return f"path {list(path)!r}: point numbers must be integers"
+            return f"path {quote(list(path))}: point numbers must be integers"
     return None
 
 
@@ -210,7 +210,7 @@ class Option:
     def refuse(self, value: Any) -> str | None:
         """Why ``value`` is refused, or ``None`` if it is valid."""
         if self.choices and value not in self.choices:
-            return f"expected one of {', '.join(self.choices)}, got {value!r}"
+            return f"expected one of {', '.join(self.choices)}, got {quote(value)}"
         return self.check(value) if self.check is not None else None
 
 
