@@ -181,7 +181,7 @@ def _fifo_named(name: str, then: Callable[[Path], None] | None = None) -> Callab
     return setup
 
 
-FIFO_WAIT = 120.0
+FIFO_WAIT = 60.0
 """Seconds a reader of a FIFO gets before it is killed: the refusal takes a second."""
 
 
