@@ -557,7 +557,7 @@ CASES: list[Case] = [
          "-o", "g.csv"], 2,
          "uavplan: error: --name: must not contain control or line-break characters, got '\\n'"),
     Case("--radius 1e308", ["solve", "dataset2", "--problem", "2", "--radius", "1e308"], 2,
-         "uavplan: error: --radius: the radius must be a positive number of metres at most "
+         "uavplan: error: --radius: must be a positive number of metres at most "
          "1e+09, got 1e+308"),
     # certificates
     Case("verify a certificate", ["verify", "c.json", "--quiet"], 0, "", _certificate()),
