@@ -80,3 +80,46 @@ def test_choices_defaults_and_flags_are_consistent():
             assert o.default in o.choices
     flags = [o.flag for o in OPTIONS.values() if o.flag]
     assert len(flags) == len(set(flags)) and all(f.startswith("--") for f in flags)
+
+
+def _ranged_calls():
+    """(option, problem, method, objective) for each ranged option and each method taking it."""
+    from uavplan.solvers import registry
+    from uavplan.solvers.options import Interval
+
+    calls = []
+    for name, option in OPTIONS.items():
+        if not isinstance(option.check, Interval):
+            continue
+        for m in registry.METHODS:
+            if name in m.options or name in registry.COMMON:
+                objectives = registry.objectives_of(m.problem, m.name) or (None,)
+                needing = [
+                    o for o in objectives if o is not None and name in registry.OBJECTIVES[o].needs
+                ]
+                calls.append((name, m.problem, m.name, (needing or objectives)[0]))
+    return calls
+
+
+@pytest.mark.parametrize(("name", "problem", "method", "objective"), _ranged_calls())
+def test_the_registry_refuses_each_ranged_option_past_its_ends(name, problem, method, objective):
+    """For every method that takes a ranged option, ``make_task`` refuses a value past either
+    end of the option's interval, naming the option."""
+    from uavplan.model.option_error import OptionError
+    from uavplan.solvers.task import make_task
+
+    check = OPTIONS[name].check
+    step = 1 if check.integer else 1e-9
+    past = []
+    if check.low is not None:
+        past.append(check.low if check.open_low else check.low - step)
+    if check.high is not None:
+        past.append(check.high if check.open_high else check.high + step)
+    past += [math.nan, math.inf] if not check.integer else [1.5]
+    extra = {"preference": 0.5} if name != "preference" and objective == "weighted" else {}
+    for value in past:
+        if check.integer and isinstance(value, float) and value.is_integer():
+            value = int(value)
+        with pytest.raises(OptionError) as refused:
+            make_task(problem, method, objective, **extra, **{name: value})
+        assert refused.value.option == name, (value, refused.value)
