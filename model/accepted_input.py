@@ -54,6 +54,8 @@ from __future__ import annotations
 
 import unicodedata
 
+from .quoting import quote
+
 MAX_ID = 2**53 - 1
 """The largest magnitude of a point number."""
 
@@ -111,10 +113,10 @@ def points_issue(count: int) -> str | None:
 def name_issue(name: object) -> str | None:
     """Why ``name`` is not an accepted name (of an instance, of a zone), or ``None``."""
     if not isinstance(name, str):
-        return f"expected a string, got {name!r}"
+        return f"expected a string, got {quote(name)}"
     for i, char in enumerate(name):
         if unicodedata.category(char) in _REFUSED_CATEGORIES:
-            return f"{REFUSED_IN_NAMES}, got {char!r} at {i}"
+            return f"{REFUSED_IN_NAMES}, got {quote(char)} at {i}"
     return None
 
 

@@ -40,6 +40,7 @@ class Case:
     unprivileged: bool = False  # run without CAP_DAC_OVERRIDE (see the module)
     interrupt: tuple[int, str] | None = None  # (signal, stderr text to wait for)
     untouched: list[str] = field(default_factory=list)  # files that must keep their bytes
+    timeout: float | None = None  # seconds before the command is killed (a hang fails)
 
 
 @dataclass
@@ -53,7 +54,9 @@ class Outcome:
 
 
 def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
-    """Run ``case`` in ``folder`` (its setup first)."""
+    """Run ``case`` in ``folder`` (its setup first); the command is killed if it has not
+    ended within the case's ``timeout`` (or ``timeout``), or whatever else goes wrong."""
+    timeout = case.timeout or timeout
     if case.setup is not None:
         case.setup(folder)
     before = {name: (folder / name).read_bytes() for name in case.untouched}
@@ -93,6 +96,9 @@ def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
             out, rest = proc.communicate(timeout=timeout)
             err += rest
     finally:
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait()
         if case.stdout:
             stdout.close()  # type: ignore[union-attr]
     for name, data in before.items():
@@ -162,6 +168,23 @@ def _fifo(folder: Path) -> None:
     os.mkfifo(folder / "fifo.csv")
 
 
+def _fifo_named(name: str, then: Callable[[Path], None] | None = None) -> Callable[[Path], None]:
+    """A FIFO ``name`` (nobody writes to it: a reader that opens it blocking hangs), after
+    ``then``'s setup."""
+
+    def setup(folder: Path) -> None:
+        if then is not None:
+            then(folder)
+        (folder / name).parent.mkdir(exist_ok=True)
+        os.mkfifo(folder / name)
+
+    return setup
+
+
+FIFO_WAIT = 60.0
+"""Seconds a reader of a FIFO gets before it is killed: the refusal takes a second."""
+
+
 def _grid(text: str, out: bytes | None = None) -> Callable[[Path], None]:
     def setup(folder: Path) -> None:
         (folder / "grid.toml").write_text(text, encoding="utf-8")
@@ -174,6 +197,16 @@ def _grid(text: str, out: bytes | None = None) -> Callable[[Path], None]:
 def _bad_parquet(folder: Path) -> None:
     _grid(ONE_RUN)(folder)
     (folder / "out.parquet").write_bytes(b"PAR1\x00\x01broken")
+
+
+def _file(name: str, data: bytes = b"keep\n") -> Callable[[Path], None]:
+    return lambda folder: (folder / name).write_bytes(data)
+
+
+def _grid_instance(folder: Path) -> None:
+    """A grid naming an own-CSV instance file, i.csv (data set 2)."""
+    _write(folder, "i.csv", _lines())
+    _grid('methods = ["label"]\n\n[[instances]]\nname = "i.csv"\n')(folder)
 
 
 def _no_chain(folder: Path) -> None:
@@ -287,6 +320,126 @@ def _output_cases() -> list[Case]:
     return cases
 
 
+def _fifo_cases() -> list[Case]:
+    """A FIFO at every place a file is read: instance files of every format, certificates,
+    run files and folder entries, grids and the instances they name, resumed tables."""
+    reg = "is not a regular file"
+    return [
+        Case(f"a FIFO as {what}", args, 2, f"uavplan: error: {blamed}", setup, timeout=FIFO_WAIT)
+        for what, args, blamed, setup in [
+            ("a contest XLSX", ["solve", "f.xlsx", "--params", "dataset1"], f"f.xlsx: {reg}",
+             _fifo_named("f.xlsx")),
+            ("an own CSV, by check", ["check", "f.csv", "--path", "0,1"], f"f.csv: {reg}",
+             _fifo_named("f.csv")),
+            ("the instance of report", ["report", "f.csv", "-o", "r.html"], f"f.csv: {reg}",
+             _fifo_named("f.csv")),
+            ("the instance of export-model", ["export-model", "f.csv", "-o", "m.lp"],
+             f"f.csv: {reg}", _fifo_named("f.csv")),
+            ("a certificate", ["verify", "c.json"], f"c.json: cannot be read ({reg}",
+             _fifo_named("c.json")),
+            ("the instance of verify", ["verify", "c.json", "f.csv"], f"f.csv: {reg}",
+             _fifo_named("f.csv", _certificate())),
+            ("a run file", ["library", "score", "--methods", "--runs", "r.json"],
+             f"r.json: cannot read ({reg}", _fifo_named("r.json")),
+            ("a run folder's entry", ["library", "score", "--methods", "--runs", "d"],
+             f"d/r.json: cannot read ({reg}", _fifo_named("d/r.json")),
+            ("a grid", ["bench", "g.toml", "--quiet"], "g.toml: ", _fifo_named("g.toml")),
+            ("a grid's instance", ["bench", "grid.toml", "--quiet"], "grid.toml: ",
+             _fifo_named("f.csv", _grid('methods = ["label"]\n\n[[instances]]\nname = '
+                                        '"f.csv"\n'))),
+        ]
+    ]  # fmt: skip
+
+
+DEEP = 100_000
+"""Levels of nesting of the deep documents: far past any parser's recursion."""
+
+
+def _deep_file(name: str, text: Callable[[str], str]) -> Callable[[Path], None]:
+    """A file ``name`` holding ``text`` of a JSON/TOML array nested :data:`DEEP` levels."""
+    deep = "[" * DEEP + "]" * DEEP
+    return lambda folder: (folder / name).write_text(text(deep), encoding="utf-8")
+
+
+def _deep_header(line: Callable[[str], str]) -> Callable[[Path], None]:
+    """Data set 2 with one more header line, ``line`` of a value nested :data:`DEEP` levels."""
+
+    def setup(folder: Path) -> None:
+        lines = _lines()
+        lines.insert(2, line("[" * DEEP + "]" * DEEP))
+        _write(folder, "deep.csv", lines)
+
+    return setup
+
+
+def _deep_cases() -> list[Case]:
+    """A document nested :data:`DEEP` levels deep at every reader that parses nesting."""
+    return [
+        Case(f"{what} nested {DEEP} levels deep", args, 2, f"uavplan: error: {blamed}", setup)
+        for what, args, blamed, setup in [
+            ("a certificate", ["verify", "c.json"],
+             "c.json: not a JSON document (nested deeper than", _deep_file("c.json", str)),
+            ("a run file", ["library", "score", "--methods", "--runs", "r.json"],
+             "r.json: not a run file (nested deeper than",
+             _deep_file("r.json", lambda d: '{"paths": ' + d + "}")),
+            ("a grid", ["bench", "g.toml"], "g.toml: not valid TOML (nested deeper than",
+             _deep_file("g.toml", lambda d: f"methods = {d}\n")),
+            ("an own CSV header line", ["check", "deep.csv", "--path", "0,326"],
+             "deep.csv: row 3: ", _deep_header(lambda d: f"# alpha1 = {d}")),
+            ("a zone line", ["check", "deep.csv", "--path", "0,326"], "deep.csv: row 3: ",
+             _deep_header(lambda d: "# zone = " + "{a = " * DEEP + "1" + "}" * DEEP)),
+        ]
+    ]  # fmt: skip
+
+
+BIG = 2_000_000
+"""Characters of the value in the documents whose errors must not quote it whole."""
+
+
+def _big_certificate(doc: dict) -> None:
+    doc["format"] = "o" * BIG
+
+
+def _big_run(folder: Path) -> None:
+    import json
+
+    doc = {"format": "uavplan.library-run", "version": 1, "method": "m", "instance": "i" * BIG,
+           "runtime_s": 1, "paths": [[0, 1]]}  # fmt: skip
+    (folder / "r.json").write_text(json.dumps(doc), encoding="utf-8")
+
+
+def _big_cases() -> list[Case]:
+    """A 2 MB value at every reader that quotes a bad value: each line stays short (the
+    test asserts every case's line is at most ``LINE`` characters)."""
+    x = "x" * BIG
+    cell = "x" * 100_000  # below the csv module's field limit, which stops a longer one
+    return [
+        Case(f"a 2 MB value in {what}", args, 2, f"uavplan: error: {blamed}", setup)
+        for what, args, blamed, setup in [
+            ("a certificate", ["verify", "c.json"], "c.json: field format: ",
+             _certificate(_big_certificate)),
+            ("a run file", ["library", "score", "--methods", "--runs", "r.json"],
+             "r.json: instance: ", _big_run),
+            ("a grid", ["bench", "g.toml"], "g.toml: methods: ",
+             _deep_file("g.toml", lambda d: f'methods = "{x}"\n')),
+            ("an own CSV cell", ["check", "bad.csv", "--path", "0,326"],
+             "bad.csv: row 17: field 'x': not a number: ", _row(5, 1, cell)),
+            ("an own CSV header line", ["check", "bad.csv", "--path", "0,326"],
+             "bad.csv: row 3: ", _header("", "", extra=f"# {x} = 1")),
+            ("a contest CSV cell", ["check", "c.csv", "--params", "dataset1", "--path", "0,1"],
+             "c.csv: row 1: field 'x': not a number: ",
+             _deep_file("c.csv", lambda d: f"0,{cell},0,0,A点,0\n")),
+            ("--path (100 kB)", ["check", "dataset1", "--path", "," * 100_000], "--path: ",
+             None),
+        ]
+    ]  # fmt: skip
+
+
+LINE = 1100
+"""The longest stderr line any case may print (:data:`uavplan.cli.failures.MAX_LINE`, and the
+prefix)."""
+
+
 CASES: list[Case] = [
     # input that crashed
     Case("an id of 1e30", ["check", "bad.csv", "--path", "0,326"], 2,
@@ -329,6 +482,28 @@ CASES: list[Case] = [
          "uavplan: error: /dev/full: the file name must end in .csv"),
     Case("convert -o onto a FIFO", ["convert", "dataset2", "-o", "fifo.csv"], 2,
          "uavplan: error: fifo.csv: is not a regular file", _fifo),
+    # an output that is an input
+    Case("export-model i.lp -o i.lp", ["export-model", "i.lp", "-o", "i.lp"], 2,
+         "uavplan: error: i.lp: -o/--output is the instance file i.lp: an output never "
+         "replaces an input", _file("i.lp"), untouched=["i.lp"]),
+    Case("report i.html -o i.html", ["report", "i.html", "-o", "i.html"], 2,
+         "uavplan: error: i.html: -o/--output is the instance file i.html", _file("i.html"),
+         untouched=["i.html"]),
+    Case("solve i.json --certificate i.json", ["solve", "i.json", "--certificate", "i.json"], 2,
+         "uavplan: error: i.json: --certificate is the instance file i.json", _file("i.json"),
+         untouched=["i.json"]),
+    Case("solve i.png --plot i.png", ["solve", "i.png", "--plot", "i.png"], 2,
+         "uavplan: error: i.png: --plot is the instance file i.png", _file("i.png"),
+         untouched=["i.png"]),
+    Case("library score --runs r.csv -o r.csv", ["library", "score", "--runs", "r.csv", "-o",
+         "r.csv"], 2, "uavplan: error: r.csv: -o/--output is the run file r.csv",
+         _file("r.csv"), untouched=["r.csv"]),
+    Case("bench grid.toml -o grid.toml", ["bench", "grid.toml", "-o", "grid.toml"], 2,
+         "uavplan: error: grid.toml: -o/--output is the grid grid.toml", _grid(ONE_RUN),
+         untouched=["grid.toml"]),
+    Case("bench -o onto an instance the grid names", ["bench", "grid.toml", "-o", "i.csv"], 2,
+         "uavplan: error: i.csv: -o/--output is the instance file i.csv", _grid_instance,
+         untouched=["i.csv", "grid.toml"]),
     # check --path
     Case("check --path ''", ["check", "dataset2", "--path", ""], 2,
          "uavplan: error: --path: expected comma-separated point numbers, got ''"),
@@ -386,6 +561,9 @@ CASES: list[Case] = [
     Case("a FIFO as the instance", ["solve", "fifo.csv"], 2,
          "uavplan: error: fifo.csv: is not a regular file (a FIFO, socket or device)",
          _fifo),
+    *_fifo_cases(),
+    *_deep_cases(),
+    *_big_cases(),
     Case("a duplicate header key", ["solve", "bad.csv"], 2,
          "uavplan: error: bad.csv: row 8: field 'theta': duplicate header key 'theta'",
          _header("", "", extra="# theta = 20.0")),
@@ -397,7 +575,7 @@ CASES: list[Case] = [
          "uavplan: error: --name: must not contain control, format, line-break or unassigned "
          "characters, got '\\n'"),
     Case("--radius 1e308", ["solve", "dataset2", "--problem", "2", "--radius", "1e308"], 2,
-         "uavplan: error: --radius: the radius must be a positive number of metres at most "
+         "uavplan: error: --radius: must be a positive number of metres at most "
          "1e+09, got 1e+308"),
     # certificates
     Case("verify a certificate", ["verify", "c.json", "--quiet"], 0, "", _certificate()),
