@@ -41,6 +41,7 @@ from typing import Any
 from ..model import Instance
 from ..model.files import atomic_path, open_input, read_input
 from ..model.own_format import own_text
+from ..model.quoting import QUOTED, cut, quote
 from ..model.strict_json import finite
 from ..model.strict_json import loads as strict_loads
 from ..model.zones import as_zones, zone_to_dict
@@ -214,7 +215,9 @@ def validate(document: object, label: str) -> None:
         first = errors[0]
         where = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in first.absolute_path)
         field = where.lstrip(".") or "(the document)"
-        raise CertificateError(f"{label}: field {field}: {first.message}")
+        # jsonschema quotes the whole value at fault: quote it as every message does
+        message = first.message.replace(repr(first.instance), quote(first.instance))
+        raise CertificateError(f"{label}: field {cut(field)}: {cut(message, 4 * QUOTED)}")
 
 
 @cache

@@ -156,6 +156,16 @@ def test_the_schema_is_valid_and_refuses_what_it_must(tmp_path, dataset2):
         read_certificate(bad)
 
 
+@pytest.mark.parametrize("where", ["objective", "method"])
+def test_a_schema_refusal_quotes_a_huge_value_in_a_short_line(tmp_path, dataset2, where):
+    """A 2 MB value the schema refuses is quoted cut to a few dozen characters, not whole."""
+    _, doc = certified(tmp_path, dataset2)
+    doc["solve"][where] = "x" * 2_000_000
+    with pytest.raises(CertificateError, match=rf"field solve\.{where}: 'x+\.\.\.") as caught:
+        validate(doc, "c.json")
+    assert len(str(caught.value)) < 1000
+
+
 def test_turning_from_dict_keeps_a_recorded_heading_bit_for_bit():
     """A unit heading read back is kept as written; anything else is refused."""
     t = Turning(heading=(3.0, 1.0, 0.1))
