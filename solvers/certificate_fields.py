@@ -34,6 +34,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..model import Reliability, Turning
+from ..model.quoting import quote
 from ..model.turning import MODELS
 from ..versions import LIBRARIES
 from .options import BACKEND_NAMES, FORMULATION_NAMES, OPTIONS
@@ -124,7 +125,7 @@ def registry_error(document: dict[str, Any]) -> str | None:
 def _names(solve: dict[str, Any]) -> str | None:
     problem, method, objective = solve["problem"], solve["method"], solve["objective"]
     if method not in methods(problem):
-        return f"field solve.method: {method!r} is no method of Problem {problem}"
+        return f"field solve.method: {quote(method)} is no method of Problem {problem}"
     if method == CERTIFY or find(problem, method).exact:
         solves = objectives_of(problem, method)
     else:
@@ -132,7 +133,7 @@ def _names(solve: dict[str, Any]) -> str | None:
     if objective not in solves:
         return (
             f"field solve.objective: {method} of Problem {problem} solves "
-            f"{', '.join(map(str, solves))}, not {objective!r}"
+            f"{', '.join(map(str, solves))}, not {quote(objective)}"
         )
     takes = _takes(problem, method, objective)
     for key in ("backend", "formulation"):
@@ -145,7 +146,7 @@ def _names(solve: dict[str, Any]) -> str | None:
         why = None if value is None or key in SETTINGS else OPTIONS[key].refuse(value)
         allowed = takes[key]
         if why is None and allowed is not None and value is not None and value not in allowed:
-            why = f"{method} takes {', '.join(map(str, allowed))}, not {value!r}"
+            why = f"{method} takes {', '.join(map(str, allowed))}, not {quote(value)}"
         if why is not None:
             return f"field solve.options.{key}: {why}"
     return None
@@ -179,7 +180,7 @@ def _times(solve: dict[str, Any]) -> str | None:
         except ValueError:
             stamp = None
         if stamp is None or stamp.tzinfo is None:
-            return f"field solve.{key}: {solve[key]!r} is not an ISO 8601 time with its offset"
+            return f"field solve.{key}: {quote(solve[key])} is not an ISO 8601 time with its offset"
     return None
 
 

@@ -38,6 +38,7 @@ from pathlib import Path
 from typing import Any
 
 from ..model import Instance, InstanceError, Reliability, Turning, check, load
+from ..model.quoting import quote
 from ..model.zones import as_zones, zone_to_dict
 from .certificate import CertificateError, check_document, file_digest, instance_digest
 from .certify import same_values, values
@@ -190,7 +191,9 @@ def _changed_parameters(given: Instance | str | None, block: dict[str, Any]) -> 
     except (InstanceError, ValueError):  # a contest file carries no parameters
         return ""
     return ", ".join(
-        f"{k} = {own[k]!r}, not {v!r}" for k, v in block["parameters"].items() if own.get(k) != v
+        f"{k} = {quote(own[k])}, not {quote(v)}"
+        for k, v in block["parameters"].items()
+        if own.get(k) != v
     )
 
 
@@ -251,7 +254,7 @@ def _point(
         claims["chord_length"] = report.chord_length
     for key, ours in claims.items():
         if point.get(key) != ours:
-            fails.append(f"{key} is {point.get(key)!r}, the checker's {ours!r}")
+            fails.append(f"{key} is {quote(point.get(key))}, the checker's {quote(ours)}")
     expected_rows = report.waypoint_records()
     rows = point["waypoints"]
     if len(rows) != len(expected_rows):
@@ -263,8 +266,8 @@ def _point(
             if wrong or extra:
                 k = (wrong or extra)[0]
                 fails.append(
-                    f"waypoint {row.get('id')}: {k} is {row.get(k)!r}, the checker's "
-                    f"{ours.get(k)!r}"
+                    f"waypoint {row.get('id')}: {k} is {quote(row.get(k))}, the checker's "
+                    f"{quote(ours.get(k))}"
                 )
                 break
     fails += _bound(point)
@@ -281,10 +284,12 @@ def _bound(point: dict[str, Any]) -> list[str]:
     if bound is not None and gap is not None:
         ours = (length - bound) / length if length else 0.0
         if gap != ours:
-            fails.append(f"gap is {gap!r}, (length - bound) / length is {ours!r}")
+            fails.append(f"gap is {quote(gap)}, (length - bound) / length is {quote(ours)}")
     if point["status"] == Status.OPTIMAL.value:
         if bound is None or not (bound <= length or same_length(bound, length)):
-            fails.append(f"optimal, yet its bound {bound!r} exceeds its length {length!r}")
+            fails.append(
+                f"optimal, yet its bound {quote(bound)} exceeds its length {quote(length)}"
+            )
         if not point["proved_by"]:
             fails.append("optimal, yet no method is named as its prover")
     return fails
