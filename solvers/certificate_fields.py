@@ -20,7 +20,9 @@ schema) and :func:`registry_error` (on a document the schema accepts):
    ``date-time`` format, which validators need not check); every ``probability_fraction`` is
    a fraction (the schema's pattern already refuses a zero denominator; this also refuses one
    too long to read);
-4. the turning and the correction model are settings the model accepts.
+4. the instance's name is one the model accepts (:func:`~uavplan.model.accepted_input.name_issue`:
+   no control or bidirectional character reaches ``verify``'s output), and the turning and the
+   correction model are settings the model accepts.
 
 Each finding is one line, ``field <path>: <why>``, the path as the schema validator names it.
 """
@@ -34,6 +36,7 @@ from fractions import Fraction
 from typing import Any
 
 from ..model import Reliability, Turning
+from ..model.accepted_input import name_issue
 from ..model.quoting import quote
 from ..model.turning import MODELS
 from ..versions import LIBRARIES
@@ -198,6 +201,9 @@ def _fractions(front: list[dict[str, Any]]) -> str | None:
 
 def _settings(document: dict[str, Any]) -> str | None:
     block, problem = document["instance"], document["solve"]["problem"]
+    why = name_issue(block["name"])
+    if why is not None:
+        return f"field instance.name: {why}"
     for key, needed_by in (("turning", 2), ("reliability", 3)):
         if (block[key] is None) == (problem == needed_by):
             needs = "needs" if problem == needed_by else "takes no"

@@ -257,6 +257,8 @@ def test_every_enum_and_every_closed_object_refuses_what_it_does_not_list(docume
         (lambda d: d["instance"].__setitem__("turning", {"radius": 200.0, "heading_at_a": None,
                                                         "model": "paper"}),
          "field instance.turning: Problem 1 takes no turning settings"),
+        (lambda d: d["instance"].__setitem__("name", "report\u202egpj.exe"),
+         "field instance.name: must not contain"),
     ],
 )  # fmt: skip
 def test_what_the_schema_cannot_say_is_refused_naming_the_field(documents, change, message):
