@@ -29,6 +29,12 @@ How the real-valued model becomes an integer one, and why the answer stays exact
 Cutoff: a row ``objective <= cutoff`` (rounded the relaxing way). MIP start: ``add_hint`` on
 every column. Two workers (the machine's cores), seed 0. Progress: the search-progress lines
 of CP-SAT's log (new solutions and bounds) through ``log_callback``.
+
+Interrupts: ``CpSolver.solve`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`
+(SIGINT or SIGTERM raises in the caller at once), and the signal calls ``stop_search``, which
+CP-SAT's workers honour at their next check, within milliseconds. CP-SAT's own SIGINT handler is
+switched off (``catch_sigint_signal``): it would take the signal from Python and end the solve as
+if a time limit were reached, and the command would go on to its next solve.
 """
 
 from __future__ import annotations
@@ -41,6 +47,7 @@ from ortools.sat.python import cp_model
 
 from ...model import Instance
 from ...model.formulation import MilpData
+from ..interrupt import run_stoppable
 from ..status import Status
 from .base import Backend, MilpSolve, Progress, SolveRequest, relative_gap
 
@@ -82,6 +89,9 @@ class CpSatBackend(Backend):
             vals = csr.data[csr.indptr[i] : csr.indptr[i + 1]]
             self._add_row(cols, vals, data.row_lower[i], data.row_upper[i], cont)
         self.max_points = instance.n - 1
+        self._solver: cp_model.CpSolver | None = None
+        self.stopped = False
+        """Whether the last solve was asked to stop by a signal."""
 
     def _add_row(
         self, cols: np.ndarray, vals: np.ndarray, lo: float, hi: float, cont: np.ndarray
@@ -115,7 +125,15 @@ class CpSatBackend(Backend):
         cols = np.asarray(columns).tolist()
         self.base.add(sum(self.vars[j] for j in cols) <= len(cols) - 1)
 
+    def stop(self) -> None:
+        """Ask the running solve to end (``stop_search``, thread-safe)."""
+        self.stopped = True
+        if self._solver is not None:
+            self._solver.stop_search()
+
     def _on_log(self, line: str) -> None:
+        if self.stopped:  # interrupted: the command's last line has been printed
+            return
         if _progress_line(line):
             self.say(f"CP-SAT {line.strip()}")
 
@@ -131,8 +149,9 @@ class CpSatBackend(Backend):
             cont = ~data.integrality
             for j, (var, val) in enumerate(zip(model_vars, request.start)):
                 model.add_hint(var, int(round(val * ERROR_SCALE)) if cont[j] else int(round(val)))
-        solver = self._solver(request, began)
-        status = solver.solve(model)
+        solver = self._settings(request, began)
+        self._solver, self.stopped = solver, False
+        status = run_stoppable(lambda: solver.solve(model), self.stop)
         nodes, runtime = int(solver.num_branches), time.perf_counter() - began
         bound = (solver.best_objective_bound - slack) / scale
         if request.integral:
@@ -188,13 +207,14 @@ class CpSatBackend(Backend):
             model.add(objective <= math.floor(request.cutoff * scale + slack))
         return scale, slack
 
-    def _solver(self, request: SolveRequest, began: float) -> cp_model.CpSolver:
+    def _settings(self, request: SolveRequest, began: float) -> cp_model.CpSolver:
         """CP-SAT's settings: two workers, seed 0, no gap, the time left, progress lines."""
         solver = cp_model.CpSolver()
         solver.parameters.num_workers = 2
         solver.parameters.random_seed = 0
         solver.parameters.relative_gap_limit = 0.0
         solver.parameters.log_to_stdout = False
+        solver.parameters.catch_sigint_signal = False  # SIGINT is Python's (module docstring)
         if request.time_limit is not None:
             left = began + request.time_limit - time.perf_counter()
             solver.parameters.max_time_in_seconds = max(left, 0.01)

@@ -50,13 +50,23 @@ Warm starts
 
 Progress: cvxpy's HiGHS log goes to the C-level stdout, so this backend reports only the
 per-solve lines of the drivers.
+
+Interrupts: ``Problem.solve`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`
+(SIGINT or SIGTERM raises in the caller at once). cvxpy makes its ``highspy.Highs`` inside its
+solve and offers no hook into it, so while the solve runs ``highspy.Highs`` is replaced by a
+function that makes one with the interrupt callbacks of :class:`~.highs.StopFlag` attached:
+HiGHS then stops as it does for the ``highs`` backend (at its next LP iteration or MIP check).
+cvxpy's own work before and after (canonicalisation, a few hundred ms on data set 1) checks
+nothing; the caller does not wait for it beyond :data:`~uavplan.solvers.interrupt.GRACE`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import math
 import time
 import warnings
+from collections.abc import Iterator
 from typing import Any
 
 import cvxpy as cp
@@ -66,9 +76,10 @@ import scipy.sparse as sp
 
 from ...model import Instance, Kind
 from ...model.formulation import MilpData
+from ..interrupt import run_stoppable
 from ..status import Status
 from .base import Backend, MilpSolve, Progress, SolveRequest, relative_gap
-from .highs import OPTIONS, quiet_stdout
+from .highs import OPTIONS, StopFlag, quiet_stdout
 
 BIG = 1e15
 """Stands in for an infinite parameter value (cvxpy parameters must be finite)."""
@@ -234,6 +245,8 @@ class CvxpyBackend(Backend):
         super().__init__(instance, data, progress)
         teaching = data.formulation == "big-m" and not data.integrality[data.n_arcs :].any()
         self.model: Eq13 | MatrixModel = Eq13(instance) if teaching else MatrixModel(data)
+        self.stop_flag = StopFlag()
+        """Read by the interrupt callbacks of the ``Highs`` cvxpy makes (module docstring)."""
 
     def add_no_good(self, columns: np.ndarray) -> None:
         """Add ``sum(x[columns]) <= len(columns) - 1`` (the cvxpy problem is rebuilt)."""
@@ -253,11 +266,17 @@ class CvxpyBackend(Backend):
         opts = {k: v for k, v in OPTIONS.items() if k != "output_flag"}
         if request.time_limit is not None:
             opts["time_limit"] = max(request.time_limit, 0.01)
+        self.stop_flag.reset()
         began = time.perf_counter()
-        with quiet_stdout(), warnings.catch_warnings():
+        with quiet_stdout(), warnings.catch_warnings(), _stoppable_highs(self.stop_flag):
             # a time limit is reported through the status; cvxpy also warns about it
             warnings.simplefilter("ignore", UserWarning)
-            model.problem.solve(solver=cp.HIGHS, warm_start=False, verbose=False, **opts)
+            run_stoppable(
+                lambda: model.problem.solve(
+                    solver=cp.HIGHS, warm_start=False, verbose=False, **opts
+                ),
+                self.stop_flag.stop,
+            )
         runtime = time.perf_counter() - began
         status = model.problem.status
         info: Any = model.problem.solver_stats.extra_stats  # highspy's HighsInfo
@@ -286,3 +305,15 @@ class CvxpyBackend(Backend):
 
 def _finite(value: float) -> float:
     return BIG if math.isinf(value) else float(value)
+
+
+@contextlib.contextmanager
+def _stoppable_highs(flag: StopFlag) -> Iterator[None]:
+    """While the block runs, every ``highspy.Highs()`` has ``flag``'s callbacks (module
+    docstring)."""
+    original = highspy.Highs
+    highspy.Highs = lambda: flag.attach(original())  # type: ignore[assignment,misc]
+    try:
+        yield
+    finally:
+        highspy.Highs = original  # type: ignore[misc]

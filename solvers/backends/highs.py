@@ -28,6 +28,17 @@ LP solver
 Progress
     ``cbMipImprovingSolution`` and ``cbMipLogging`` forward one line per new incumbent and per
     HiGHS log line (about every 5 s) to the progress callable.
+
+Interrupts
+    ``Highs.run`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`, so SIGINT or
+    SIGTERM raises in the caller at once, whatever HiGHS is doing. HiGHS itself is then asked to
+    stop: a flag that its interrupt callbacks (``cbSimplexInterrupt``, ``cbIpmInterrupt``,
+    ``cbPdlpInterrupt``, ``cbMipInterrupt``) read. HiGHS 1.16 calls them at every iteration of
+    an LP solved on its own and at every check of the MIP search's limits, but not inside the
+    LPs the MIP search solves (its root LP included) nor in presolve: there HiGHS stops at the
+    next MIP check, after the LP in hand, and the caller does not wait for it beyond
+    :data:`~uavplan.solvers.interrupt.GRACE`. :class:`StopFlag` holds the request, and the
+    phase whose check ended the solve.
 """
 
 from __future__ import annotations
@@ -45,6 +56,7 @@ import numpy as np
 
 from ...model import Instance
 from ...model.formulation import MilpData
+from ..interrupt import run_stoppable
 from ..status import Status
 from .base import Backend, MilpSolve, Progress, SolveRequest, relative_gap
 
@@ -57,6 +69,44 @@ OPTIONS = {
     "random_seed": 0,
     "threads": 1,
 }
+
+PHASES = {
+    highspy.cb.HighsCallbackType.kCallbackSimplexInterrupt: "simplex",
+    highspy.cb.HighsCallbackType.kCallbackIpmInterrupt: "ipm",
+    highspy.cb.HighsCallbackType.kCallbackPdlpInterrupt: "pdlp",  # type: ignore[attr-defined]
+    highspy.cb.HighsCallbackType.kCallbackMipInterrupt: "mip",
+}
+"""HiGHS's interrupt callbacks and the phase of the solve each one is called from."""
+
+
+class StopFlag:
+    """A request to stop, read by the interrupt callbacks of the ``Highs`` objects it is
+    attached to (module docstring)."""
+
+    def __init__(self) -> None:
+        self.raised = False
+        self.stopped_in: str | None = None
+        """The phase (a value of :data:`PHASES`) whose check ended the solve."""
+
+    def attach(self, highs: highspy.Highs) -> highspy.Highs:
+        """Subscribe to ``highs``'s interrupt callbacks; return it."""
+        for callback_type in PHASES:
+            highs.callbacks[int(callback_type)].subscribe(self._check)
+        return highs
+
+    def reset(self) -> None:
+        """Clear the request before a solve."""
+        self.raised, self.stopped_in = False, None
+
+    def stop(self) -> None:
+        """Ask for the stop (thread-safe: HiGHS reads the flag at its next check)."""
+        self.raised = True
+
+    def _check(self, event: Any) -> None:
+        if self.raised:
+            self.stopped_in = PHASES[event.callback_type]
+            event.interrupt()
+
 
 MIP_LP_SOLVER = {"arc-flow": "ipm"}
 """HiGHS's ``mip_lp_solver`` per formulation (module docstring); the others keep its default."""
@@ -99,6 +149,9 @@ class HighsBackend(Backend):
         if lp_solver is not None:
             self.highs.setOptionValue("mip_lp_solver", lp_solver)
         self._pass_model()
+        self.stop_flag = StopFlag()
+        """Read by HiGHS's interrupt callbacks; ``stop_flag.stopped_in`` names the phase."""
+        self.stop_flag.attach(self.highs)
         if progress is not None:
             self.highs.cbMipImprovingSolution.subscribe(self._on_event)
             self.highs.cbMipLogging.subscribe(self._on_event)
@@ -124,6 +177,8 @@ class HighsBackend(Backend):
         self.highs.passModel(lp)
 
     def _on_event(self, event: Any) -> None:
+        if self.stop_flag.raised:  # interrupted: the command's last line has been printed
+            return
         out = event.data_out
         self.say(
             f"HiGHS {out.running_time:7.1f} s  incumbent {out.objective_function_value:.6g}  "
@@ -172,8 +227,9 @@ class HighsBackend(Backend):
             sol.col_value = np.asarray(request.start, dtype=float)
             sol.value_valid = True
             h.setSolution(sol)
+        self.stop_flag.reset()
         began = time.perf_counter()
-        h.run()
+        run_stoppable(h.run, self.stop_flag.stop)
         runtime = time.perf_counter() - began
         status = h.getModelStatus()
         info = h.getInfo()

@@ -16,74 +16,54 @@ interrupted by SIGINT or SIGTERM (every output as it was, or whole). Standard ou
 its reader (``| head``) ends the command silently with 0.
 """
 
+Start-up
+    :func:`main` installs its SIGINT and SIGTERM handlers before it imports anything heavy
+    (the package's names load on first use, see :mod:`uavplan`): a signal while numpy and
+    the commands load ends the command with one line and 128 + the signal's number, and no
+    traceback. The command's own handlers (:class:`~uavplan.cli.failures.Signals`) take over
+    once it starts.
+"""
+
 from __future__ import annotations
 
-import contextlib
+import os
+import signal
 import sys
+from types import FrameType
+from typing import Any
 
-from ..model.files import OutputError
-from . import (
-    bench_command,
-    check_command,
-    compare_command,
-    convert_command,
-    export_command,
-    generate_command,
-    library_command,
-    report_command,
-    solve_command,
-    verify_command,
-)
-from .failures import (
-    STDOUT,
-    Signals,
-    StdoutClosed,
-    debugging,
-    exit_code,
-    guarded_stdout,
-    report,
-    silence_stdout,
-)
-from .parser import build_parser, joined_values
-from .usage import UsageError
+SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
-COMMANDS = {
-    "solve": solve_command.run,
-    "compare": compare_command.run,
-    "check": check_command.run,
-    "convert": convert_command.run,
-    "generate": generate_command.run,
-    "export-model": export_command.run,
-    "bench": bench_command.run,
-    "library": library_command.run,
-    "verify": verify_command.run,
-    "report": report_command.run,
-}
-"""Subcommand -> the function that runs it and returns the exit code."""
+
+def _interrupted_at_start(signum: int, frame: FrameType | None) -> None:
+    """Nothing is written yet: say so in one line and end at once."""
+    name = signal.Signals(signum).name
+    os.write(2, f"uavplan: interrupted by {name}\n".encode())
+    os._exit(128 + signum)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return the exit code (see :mod:`uavplan.cli.failures`)."""
-    argv = sys.argv[1:] if argv is None else list(argv)
-    with Signals() as signals:
-        try:
-            with guarded_stdout():
-                args = build_parser().parse_args(joined_values(argv))
-                code = COMMANDS[args.command](args)
-                sys.stdout.flush()
-            return code
-        except SystemExit as done:  # --help, --version: argparse's own exit
-            with contextlib.suppress(Exception):
-                sys.stdout.flush()
-            return done.code if isinstance(done.code, int) else 0
-        except BaseException as exc:  # noqa: BLE001 - every failure gets its exit code
-            code, line = exit_code(exc, signals.received)
-            if isinstance(exc, StdoutClosed) or (
-                isinstance(exc, OutputError) and exc.path == STDOUT
-            ):
-                silence_stdout()
-            report(code, line, exc, debugging(argv))
-            return code
+    """Run the command line; return the exit code (see :mod:`uavplan.cli.failures`).
+
+    Without ``argv`` this is the process's own command line (``sys.argv``), run as a program:
+    see :func:`uavplan.cli.program.run`.
+    """
+    program = argv is None
+    if program:
+        for s in SIGNALS:
+            if signal.getsignal(s) is not signal.SIG_IGN:  # ignored by the parent: stays
+                signal.signal(s, _interrupted_at_start)
+    from .program import run
+
+    return run(sys.argv[1:] if argv is None else list(argv), program=program)
+
+
+def __getattr__(name: str) -> Any:
+    if name in ("COMMANDS", "UsageError", "build_parser"):
+        from . import program
+
+        return getattr(program, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 __all__ = ["COMMANDS", "UsageError", "build_parser", "main"]
