@@ -1,8 +1,11 @@
-"""Session fixtures: the two bundled data sets, loaded once."""
+"""Session fixtures: the two bundled data sets, loaded once; and the processes a test starts."""
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import pytest
+from processes import Processes
 
 from uavplan.model import Instance, load
 
@@ -17,3 +20,14 @@ def dataset1() -> Instance:
 def dataset2() -> Instance:
     """Data set 2 (327 points) with its published parameters."""
     return load("dataset2")
+
+
+@pytest.fixture
+def processes() -> Iterator[Processes]:
+    """Starts processes for one test and kills each (and its group) when the test ends,
+    whatever its outcome (see ``tests/support/processes.py``)."""
+    started = Processes()
+    try:
+        yield started
+    finally:
+        started.end_all()
