@@ -25,9 +25,11 @@ each backend's module says, and ``docs/milp.md`` has the table and the measured 
 
 from __future__ import annotations
 
+import contextlib
 import signal
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from types import FrameType
 from typing import Any, TypeVar
 
 T = TypeVar("T")
@@ -94,6 +96,33 @@ def run_stoppable(call: Callable[[], T], stop: Callable[[], None], grace: float 
     return value  # type: ignore[no-any-return]
 
 
+@contextlib.contextmanager
+def deferred_signals() -> Iterator[None]:
+    """Hold the Python handlers of SIGINT and SIGTERM back for the block, and run the first
+    one received when it ends.
+
+    For code where a handler's exception would be lost: Python ignores (prints and drops) an
+    exception raised in an at-fork hook, and a signal's handler runs there if the signal
+    arrives while the process forks (logging's lock release), so the interrupt would vanish.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[tuple[int, FrameType | None]] = []
+    previous: dict[int, Any] = {}
+    for s in SIGNALS:
+        if callable(signal.getsignal(s)):
+            previous[s] = signal.signal(s, lambda n, f: caught.append((n, f)))
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+        if caught:
+            signum, frame = caught[0]
+            previous[signum](signum, frame)
+
+
 def abandoned() -> bool:
     """Whether an interrupted solver call is still running in its thread."""
     return not all(done.is_set() for done in _abandoned)
@@ -108,4 +137,12 @@ def join_abandoned(timeout: float | None = None) -> bool:
     return not _abandoned
 
 
-__all__ = ["GRACE", "POLL", "SIGNALS", "abandoned", "join_abandoned", "run_stoppable"]
+__all__ = [
+    "GRACE",
+    "POLL",
+    "SIGNALS",
+    "abandoned",
+    "deferred_signals",
+    "join_abandoned",
+    "run_stoppable",
+]

@@ -16,45 +16,126 @@ The public API::
     uavplan.solve(inst, certificate="c.json", source="dataset1")   # the answer as a certificate
     uavplan.verify(uavplan.read_certificate("c.json")).holds      # ... re-checked: True
     uavplan.report(inst, result, "report.html")   # one offline page: 3-D paths, errors, provenance
+
+Every name is imported on first use (PEP 562 ``__getattr__``, the way SciPy and scikit-image
+load their submodules): ``import uavplan`` itself loads nothing heavy, so that the command
+line, whose module lives inside the package, can install its signal handlers before numpy and
+the solvers load.
 """
 
-from .compare import compare, gaps
-from .heuristics import HEURISTICS, HeuristicResult, run_heuristic
-from .html_report import report, report_html
-from .model import (
-    DATASET_PARAMETERS,
-    Box,
-    CheckReport,
-    Cylinder,
-    Instance,
-    InstanceError,
-    Kind,
-    OptionError,
-    Parameters,
-    Reliability,
-    Sphere,
-    Turning,
-    bundled_names,
-    check,
-    generate,
-    load,
-    write_instance,
-)
-from .solvers import (
-    CertificateError,
-    CertificationError,
-    CheckerRejected,
-    FrontPoint,
-    ModelFile,
-    Result,
-    Status,
-    Verdict,
-    export_model,
-    read_certificate,
-    solve,
-    verify,
-)
-from .versions import installed_versions, show_versions
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .compare import compare, gaps
+    from .heuristics import HEURISTICS, HeuristicResult, run_heuristic
+    from .html_report import report, report_html
+    from .model import (
+        DATASET_PARAMETERS,
+        Box,
+        CheckReport,
+        Cylinder,
+        Instance,
+        InstanceError,
+        Kind,
+        OptionError,
+        Parameters,
+        Reliability,
+        Sphere,
+        Turning,
+        bundled_names,
+        check,
+        generate,
+        load,
+        write_instance,
+    )
+    from .solvers import (
+        CertificateError,
+        CertificationError,
+        CheckerRejected,
+        FrontPoint,
+        ModelFile,
+        Result,
+        Status,
+        Verdict,
+        export_model,
+        read_certificate,
+        solve,
+    )
+    from .solvers.verify import verify  # the function (as the package's verify is)
+    from .versions import installed_versions, show_versions
+
+_LAZY = {
+    "compare": ".compare",
+    "gaps": ".compare",
+    "HEURISTICS": ".heuristics",
+    "HeuristicResult": ".heuristics",
+    "run_heuristic": ".heuristics",
+    "report": ".html_report",
+    "report_html": ".html_report",
+    "DATASET_PARAMETERS": ".model",
+    "Box": ".model",
+    "CheckReport": ".model",
+    "Cylinder": ".model",
+    "Instance": ".model",
+    "InstanceError": ".model",
+    "Kind": ".model",
+    "OptionError": ".model",
+    "Parameters": ".model",
+    "Reliability": ".model",
+    "Sphere": ".model",
+    "Turning": ".model",
+    "bundled_names": ".model",
+    "check": ".model",
+    "generate": ".model",
+    "load": ".model",
+    "write_instance": ".model",
+    "CertificateError": ".solvers",
+    "CertificationError": ".solvers",
+    "CheckerRejected": ".solvers",
+    "FrontPoint": ".solvers",
+    "ModelFile": ".solvers",
+    "Result": ".solvers",
+    "Status": ".solvers",
+    "Verdict": ".solvers",
+    "export_model": ".solvers",
+    "read_certificate": ".solvers",
+    "solve": ".solvers",
+    "verify": ".solvers",
+    "installed_versions": ".versions",
+    "show_versions": ".versions",
+}
+"""Exported name -> the module (relative to this package) that defines it."""
+
+
+def __getattr__(name: str) -> Any:
+    if name not in _LAZY:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *__all__])
+
+
+class _Package(types.ModuleType):
+    """The package, where an exported name that is also a submodule's (``compare``) stays the
+    exported object when the import system binds the submodule to it on its first import."""
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        if isinstance(value, types.ModuleType) and _LAZY.get(name) == f".{name}":
+            value = getattr(value, name)
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
+
 
 __all__ = [
     "CertificateError",

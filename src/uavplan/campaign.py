@@ -57,15 +57,21 @@ left as it was.
 
 Runs go to local worker processes (with one worker, to this process), or to a Dask distributed
 cluster given its scheduler address; the tables are the same (runtimes aside).
+
+Local workers ignore SIGINT (a Ctrl-C reaches the terminal's whole process group): the parent
+alone answers a signal. On SIGINT, SIGTERM or any other exception it cancels the runs not
+started and terminates its workers at once, so the command ends within a second with the
+table of the runs finished (a run cut short is in no table, and the next call makes it again).
 """
 
 from __future__ import annotations
 
 import math
 import os
+import signal
 import sys
 import time
-from collections.abc import Iterable
+from collections.abc import Generator
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Any
@@ -86,6 +92,7 @@ from .campaign_grid import (
 from .campaign_table import COLUMNS, KEY, read_table, tidy, write_table
 from .model import Instance, generate, load
 from .solvers import Result, solve
+from .solvers.interrupt import deferred_signals
 
 __all__ = [
     "COLUMNS",
@@ -255,14 +262,16 @@ def run_campaign(
     lines = progress and not terminal
     if lines:
         _say(f"campaign: {len(todo)} runs to make, {len(runs) - len(todo)} already in {out}")
+    results = _execute(todo, workers, scheduler)
     try:
-        for finished, new in enumerate(_execute(todo, workers, scheduler), start=1):
+        for finished, new in enumerate(results, start=1):
             rows.extend(new)
             write_table(tidy(rows), out)
             bar.update(1)
             if lines:
                 _say(f"campaign: {finished}/{len(todo)} runs done")
     finally:
+        results.close()  # now, not when the generator is collected: it ends the workers
         bar.close()
     table = tidy(rows)
     write_table(table, out)
@@ -280,7 +289,7 @@ def _say(line: str) -> None:
 
 def _execute(
     todo: list[Run], workers: int | None, scheduler: str | None
-) -> Iterable[list[dict[str, Any]]]:
+) -> Generator[list[dict[str, Any]], None, None]:
     if not todo:
         return
     if scheduler is not None:
@@ -304,6 +313,33 @@ def _execute(
         for run in todo:
             yield run_one(run)
         return
-    with ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1) as pool:
-        for future in as_completed([pool.submit(run_one, r) for r in todo]):
-            yield future.result()
+    pool = ProcessPoolExecutor(max_workers=workers or os.cpu_count() or 1, initializer=_worker)
+    try:
+        # the workers are forked here; a signal's exception raised in an at-fork hook would
+        # be lost (see deferred_signals)
+        with deferred_signals():
+            submitted = [pool.submit(run_one, r) for r in todo]
+        for done in as_completed(submitted):
+            yield done.result()
+    except BaseException:  # an interrupt, the generator closed early, a run's error
+        _end_now(pool)
+        raise
+    pool.shutdown()
+
+
+def _worker() -> None:
+    """A worker leaves SIGINT to the parent, and dies of SIGTERM (the parent's terminate);
+    a forked worker would otherwise run the parent's handlers."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _end_now(pool: ProcessPoolExecutor) -> None:
+    """Cancel the runs not started and terminate the workers, without waiting for theirs."""
+    # the executor's own processes: it has no public way to end them before Python 3.14
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        process.terminate()
+    for process in processes:
+        process.join(1.0)

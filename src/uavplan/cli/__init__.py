@@ -14,7 +14,6 @@ nothing written); 3 a bug (a method returned a path the checker rejects, the two
 disagree, a heuristic claims to beat the exact front, or any unexpected exception); 130 and 143
 interrupted by SIGINT or SIGTERM (every output as it was, or whole). Standard output closed by
 its reader (``| head``) ends the command silently with 0.
-"""
 
 Start-up
     :func:`main` installs its SIGINT and SIGTERM handlers before it imports anything heavy

@@ -115,11 +115,23 @@ class Signals:
 
     ``received`` keeps the first signal, so that an interrupt which a solver's C code turned
     into an error of its own (HiGHS reports "Solve error") still ends as an interrupt.
+    :meth:`hold` starts the exit path: from then on both signals are ignored, so that nothing
+    cuts the command's last line short or turns its exit code into a traceback's 1. With
+    ``keep_held`` (the process's own command line, which ends next) they stay ignored after the
+    block; otherwise the previous handlers are restored.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, keep_held: bool = False) -> None:
         self.received: int | None = None
+        self.keep_held = keep_held
         self._previous: dict[int, Any] = {}
+        self._held = False
+
+    def hold(self) -> None:
+        """Ignore SIGINT and SIGTERM from now on (the exit path has started)."""
+        self._held = True
+        for s in self._previous:
+            signal.signal(s, signal.SIG_IGN)
 
     def _handle(self, signum: int, frame: FrameType | None) -> None:
         if self.received is None:
@@ -134,6 +146,8 @@ class Signals:
         return self
 
     def __exit__(self, *exc: object) -> None:
+        if self._held and self.keep_held:
+            return
         for s, handler in self._previous.items():
             signal.signal(s, handler)
 

@@ -1,27 +1,18 @@
-"""The ``uavplan`` command line: solve, compare, check, convert, generate, export-model, bench,
-library, verify, report.
+"""The command line's program: the commands' table and :func:`run`, which maps every ending to
+its exit code and one line (:mod:`uavplan.cli.failures`).
 
-``--problem 2`` (solve, compare, check) flies every leg under a turning radius: ``--radius``,
-``--heading-at-a`` and ``--turn-model`` say how (see :mod:`uavplan.model.turning`).
-``--problem 3`` (solve, check) makes corrections at unreliable points fail with probability
-1 - ``--success``, leaving min(error, ``--cap``) (see :mod:`uavplan.model.reliability`).
-``solve``'s choices and usage errors come from the registry (:mod:`uavplan.solvers.registry`).
-
-Exit codes (:mod:`uavplan.cli.failures`): 0 success (``check``: feasible); 1 no path
-(``solve``: infeasible, none found within the time limit, or none found by a heuristic) or an
-infeasible path (``check``), and nothing else; 2 bad input or usage (one line on stderr,
-nothing written); 3 a bug (a method returned a path the checker rejects, the two exact methods
-disagree, a heuristic claims to beat the exact front, or any unexpected exception); 130 and 143
-interrupted by SIGINT or SIGTERM (every output as it was, or whole). Standard output closed by
-its reader (``| head``) ends the command silently with 0.
+Imported by :func:`uavplan.cli.main` once its start-up signal handlers are installed.
 """
 
 from __future__ import annotations
 
 import contextlib
+import os
 import sys
+from typing import NoReturn
 
 from ..model.files import OutputError
+from ..solvers.interrupt import abandoned
 from . import (
     bench_command,
     check_command,
@@ -62,32 +53,49 @@ COMMANDS = {
 """Subcommand -> the function that runs it and returns the exit code."""
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Run the command line; return the exit code (see :mod:`uavplan.cli.failures`)."""
-    argv = sys.argv[1:] if argv is None else list(argv)
-    with Signals() as signals:
+def run(argv: list[str], program: bool = False) -> int:
+    """Run the command line on ``argv``; return the exit code (see :mod:`uavplan.cli.failures`).
+
+    ``program``: this is the process's own command line (:func:`uavplan.cli.main` without
+    arguments), which ends when ``run`` returns: SIGINT and SIGTERM then stay ignored from the
+    start of the exit path on, and an interrupted solver still running in its thread
+    (:func:`~uavplan.solvers.interrupt.abandoned`) is left behind by ending the process here.
+    """
+    with Signals(keep_held=program) as signals:
         try:
             with guarded_stdout():
                 args = build_parser().parse_args(joined_values(argv))
                 code = COMMANDS[args.command](args)
+                signals.hold()
                 sys.stdout.flush()
             return code
         except SystemExit as done:  # --help, --version: argparse's own exit
+            signals.hold()
             with contextlib.suppress(Exception):
                 sys.stdout.flush()
             return done.code if isinstance(done.code, int) else 0
         except BaseException as exc:  # noqa: BLE001 - every failure gets its exit code
+            signals.hold()  # a second signal must not cut the line short (or exit 1)
             code, line = exit_code(exc, signals.received)
             if isinstance(exc, StdoutClosed) or (
                 isinstance(exc, OutputError) and exc.path == STDOUT
             ):
                 silence_stdout()
             report(code, line, exc, debugging(argv))
+            if program and abandoned():
+                _leave(code)
             return code
 
 
-__all__ = ["COMMANDS", "UsageError", "build_parser", "main"]
+def _leave(code: int) -> NoReturn:
+    """End the process now, with ``code``: a solver's C code is still running in a thread of
+    its own, and must not meet the interpreter's exit handlers (every output has been
+    removed or written whole while the exception unwound)."""
+    with contextlib.suppress(Exception):
+        sys.stderr.flush()
+    with contextlib.suppress(Exception):
+        sys.stdout.flush()
+    os._exit(code)
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+__all__ = ["COMMANDS", "UsageError", "build_parser", "run"]

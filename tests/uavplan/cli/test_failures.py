@@ -2,12 +2,14 @@
 SIGTERM) with every output whole or as it was, and standard output that fails or closes."""
 
 import errno
+import os
 import signal
 import subprocess
 import sys
 import time
 
 import pytest
+from processes import HANG_GUARD, UAVPLAN, terminal_sigint
 
 from uavplan import cli
 from uavplan.cli.failures import Interrupted, Signals, StdoutClosed, _Stdout, exit_code
@@ -99,40 +101,28 @@ def test_a_command_that_fails_with_a_usage_error_never_exits_1(monkeypatch, caps
     assert (out, err) == ("", "uavplan: error: x.csv: is read-only\n")
 
 
-def start(args, cwd):
-    """``uavplan ARGS`` in a subprocess that takes SIGINT as a terminal would send it."""
-    return subprocess.Popen(
-        [sys.executable, "-m", "uavplan", *args],
-        cwd=cwd,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        text=True,
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
-    )
-
-
 def interrupt(proc, signum, marker):
     """Send ``signum`` once the command has printed ``marker`` on stderr; its exit code and
-    stderr lines after that."""
+    stderr lines after that (waiting for the end only up to the hang guard)."""
     seen = []
     assert proc.stderr is not None
     for line in proc.stderr:
         seen.append(line)
         if marker in line:
             break
-    time.sleep(0.5)
+    time.sleep(0.5)  # into the solve, as the user who reported it did: not a margin
     proc.send_signal(signum)
-    out, rest = proc.communicate(timeout=120)
+    out, rest = proc.communicate(timeout=HANG_GUARD)
     return proc.returncode, out, rest.splitlines()
 
 
 @pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
-def test_an_interrupted_milp_ends_with_one_line(tmp_path, signum, code):
+def test_an_interrupted_milp_ends_with_one_line(tmp_path, processes, signum, code):
     """SIGINT or SIGTERM while HiGHS solves ends with 128 + the signal and one line, no
     traceback, and no figure or temporary file left. (arc-flow: its fewest-corrections solve
     runs long enough to be interrupted; arc-pair's whole front may end first.)"""
     args = ["solve", "dataset1", "--method", "milp", "--formulation", "arc-flow", "--plot", "f.png"]
-    proc = start(args, tmp_path)
+    proc = processes.uavplan(*args, cwd=tmp_path)
     got, out, err = interrupt(proc, signum, "min corrections")
     name = signal.Signals(signum).name
     assert (got, out) == (code, "")
@@ -140,19 +130,147 @@ def test_an_interrupted_milp_ends_with_one_line(tmp_path, signum, code):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_an_interrupted_compare_leaves_no_csv_and_no_temporary_file(tmp_path):
+class SignalFromHighs:
+    """Subscribed to HiGHS's MIP interrupt check: sends ``signum`` to this process the first
+    time HiGHS calls it, so that the signal arrives while HiGHS is in its MIP search."""
+
+    def __init__(self, signum):
+        self.signum, self.sent = signum, False
+
+    def __call__(self, event):
+        if not self.sent:
+            self.sent = True
+            os.kill(os.getpid(), self.signum)
+
+
+def test_a_signal_inside_highs_stops_it_and_ends_the_command(monkeypatch, capsys):
+    """Through main: a SIGTERM that arrives while HiGHS works in C code raises at once (exit
+    143, one line) and asks HiGHS to stop; HiGHS then ends at its next MIP check."""
+    from uavplan.solvers import interrupt as solver_interrupt
+    from uavplan.solvers.backends import highs
+
+    backends, init = [], highs.HighsBackend.__init__
+    signal_from_highs = SignalFromHighs(signal.SIGTERM)
+
+    def watched(self, *args, **kwargs):
+        init(self, *args, **kwargs)
+        self.highs.cbMipInterrupt.subscribe(signal_from_highs)
+        backends.append(self)
+
+    monkeypatch.setattr(highs.HighsBackend, "__init__", watched)
+    args = ["solve", "dataset1", "--method", "milp", "--formulation", "big-m", "--quiet"]
+    assert cli.main(args) == 143
+    assert capsys.readouterr() == ("", "uavplan: interrupted by SIGTERM\n")
+    assert solver_interrupt.join_abandoned(HANG_GUARD)
+    assert signal_from_highs.sent and backends[-1].stop_flag.stopped_in == "mip"
+
+
+def test_a_signal_while_the_last_line_is_printed_is_ignored(monkeypatch, capsys):
+    """Once the exit path starts, a further signal changes nothing: the exit code and the one
+    line stay (no traceback, no exit 1)."""
+    from uavplan.cli import program
+
+    report = program.report
+
+    def interrupted_report(*args):
+        signal.raise_signal(signal.SIGTERM)
+        signal.raise_signal(signal.SIGINT)
+        report(*args)
+
+    monkeypatch.setattr(program, "report", interrupted_report)
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    assert cli.main(["check", "dataset2", "--path", "0,99999"]) == 2
+    assert capsys.readouterr().err == "uavplan: error: --path: dataset2 has no point 99999\n"
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
+STARTUP_PROBE = """
+import importlib.abc, os, signal, sys
+class SignalDuringImports(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name == "numpy":
+            sys.meta_path.remove(self)
+            os.kill(os.getpid(), signal.{name})
+        return None
+sys.meta_path.insert(0, SignalDuringImports())
+import uavplan.cli
+sys.argv = ["uavplan", "solve", "dataset2"]
+sys.exit(uavplan.cli.main())
+"""
+"""A command line whose first import of numpy (the start of the heavy imports) is met by a
+signal."""
+
+
+@pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_signal_during_start_up_ends_with_one_line(processes, signum, code):
+    """A signal while the command line imports its libraries ends it with 128 + the signal
+    and one line, no KeyboardInterrupt traceback."""
+    name = signal.Signals(signum).name
+    ran = processes.run(
+        [sys.executable, "-c", STARTUP_PROBE.format(name=name)],
+        capture_output=True,
+        text=True,
+        preexec_fn=terminal_sigint,
+    )
+    assert (ran.returncode, ran.stdout, ran.stderr) == (
+        code,
+        "",
+        f"uavplan: interrupted by {name}\n",
+    )
+
+
+BENCH_GRID = (
+    'methods = ["label", "milp"]\n\n[[instances]]\nname = "dataset1"\n\n'
+    '[[instances]]\nname = "dataset2"\n'
+)
+
+
+@pytest.mark.parametrize("to_group", [False, True], ids=["parent", "process group"])
+@pytest.mark.parametrize(("signum", "code"), [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_an_interrupted_bench_with_workers_ends_them_and_itself(
+    tmp_path, processes, signum, code, to_group
+):
+    """bench --workers 2, signalled alone or with its workers (Ctrl-C reaches the terminal's
+    process group): one line, no worker traceback, and no worker left once it has ended."""
+    (tmp_path / "grid.toml").write_text(BENCH_GRID, encoding="utf-8")
+    # unbuffered bytes: what is read before the signal must not stay in a reader's buffer
+    proc = processes.uavplan(
+        "bench", "grid.toml", "-o", "out.csv", "--workers", "2",
+        cwd=tmp_path, text=False, bufsize=0,
+    )  # fmt: skip
+    err = b""
+    while b"campaign:" not in err:
+        char = proc.stderr.read(1)
+        assert char, err
+        err += char
+    if to_group:
+        os.killpg(proc.pid, signum)
+    else:
+        proc.send_signal(signum)
+    _, rest = proc.communicate(timeout=HANG_GUARD)
+    err, rest = err.decode(), rest.decode()
+    lines = (err + rest).splitlines()
+    name = signal.Signals(signum).name
+    assert proc.returncode == code and lines[-1] == f"uavplan: interrupted by {name}"
+    assert sum(line.startswith("uavplan:") for line in lines) == 1
+    assert not any("Traceback" in line or "Error" in line for line in lines), lines
+    with pytest.raises(ProcessLookupError):  # the workers ended with it
+        os.killpg(proc.pid, 0)
+
+
+def test_an_interrupted_compare_leaves_no_csv_and_no_temporary_file(tmp_path, processes):
     """SIGTERM during compare leaves neither the table nor any temporary file."""
-    proc = start(["compare", "dataset1", "--seeds", "30", "--csv", "c.csv"], tmp_path)
+    proc = processes.uavplan("compare", "dataset1", "--seeds", "30", "--csv", "c.csv", cwd=tmp_path)
     got, out, err = interrupt(proc, signal.SIGTERM, "seed")
     assert got == 143 and err[-1] == "uavplan: interrupted by SIGTERM"
     assert list(tmp_path.iterdir()) == []
 
 
-def test_standard_output_to_a_full_device_is_exit_2():
+def test_standard_output_to_a_full_device_is_exit_2(processes):
     """Writing the answer to /dev/full is exit 2 with one line, not a traceback."""
     with open("/dev/full", "w") as full:
-        ran = subprocess.run(
-            [sys.executable, "-m", "uavplan", "solve", "dataset2", "--quiet"],
+        ran = processes.run(
+            [*UAVPLAN, "solve", "dataset2", "--quiet"],
             stdout=full,
             stderr=subprocess.PIPE,
             text=True,
@@ -163,16 +281,16 @@ def test_standard_output_to_a_full_device_is_exit_2():
     )
 
 
-def test_a_reader_that_closes_early_ends_silently_with_0():
+def test_a_reader_that_closes_early_ends_silently_with_0(processes):
     """``uavplan solve | head -1`` with the reader gone before the answer is written: exit 0,
     nothing on stderr."""
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "uavplan", "solve", "dataset1", "--quiet"],
+    proc = processes.start(
+        [*UAVPLAN, "solve", "dataset1", "--quiet"],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
     assert proc.stdout is not None and proc.stderr is not None
     proc.stdout.close()
     err = proc.stderr.read()
-    proc.wait(timeout=120)
+    proc.wait(timeout=HANG_GUARD)
     assert (proc.returncode, err) == (0, b"")
