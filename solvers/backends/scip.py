@@ -11,31 +11,27 @@ Cutoff: a row ``objective <= cutoff`` added for the solve and deleted after it. 
 parse the termination, ``ValueError: 12 is not a valid Limit``.) MIP start: a MathOpt
 ``SolutionHint`` with every column. Progress: SCIP's log lines through ``msg_cb``.
 
-Interrupts: ``mathopt.solve`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`
-(SIGINT or SIGTERM raises in the caller at once) with a ``SolveInterrupter``, which the signal
-trips. SCIP looks at it at its next node or LP iteration, and MathOpt reports the solve as
-interrupted (:attr:`ScipBackend.interrupted`). SCIP's own Ctrl-C handler is switched off
-(``misc/catchctrlc``): it would take SIGINT from Python, end the solve as if by a limit, and the
-command would go on to its next solve. With OR-Tools 9.15 the interrupted solve ends as it
-should (gSCIP status ``USER_INTERRUPT``) but SCIP prints two error lines from gSCIP's event
-handler ("SCIPcatchEvent does not support variable or row change events") on the C-level
-standard error; from the interrupt until the solve returns, that stream goes to ``/dev/null``,
-so that the command's one line stays the only one.
+Interrupts: ``mathopt.solve`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`, so
+SIGINT or SIGTERM raises in the caller at once; SCIP itself is not stopped. MathOpt's
+``SolveInterrupter`` would stop it, but with OR-Tools 9.15 merely passing one makes every solve
+print two error lines from gSCIP's event handler ("SCIPcatchEvent does not support variable or
+row change events") on the C-level standard error. So an interrupted SCIP solve runs on in its
+thread to its end or its time limit (:func:`~uavplan.solvers.interrupt.abandoned`), and the
+command line, which exits next, ends the process at once. SCIP's own Ctrl-C handler is
+switched off (``misc/catchctrlc``): it would take SIGINT from Python, end the solve as if by a
+limit, and the command would go on to its next solve.
 """
 
 from __future__ import annotations
 
 import datetime
 import math
-import os
-import sys
 import time
 
 import numpy as np
 from ortools.math_opt import model_pb2
 from ortools.math_opt.python import mathopt
 from ortools.math_opt.solvers.gscip import gscip_pb2
-from ortools.util.python.solve_interrupter import SolveInterrupter
 
 from ...model import Instance
 from ...model.formulation import MilpData
@@ -83,10 +79,7 @@ class ScipBackend(Backend):
         self.length_row = self.model.get_linear_constraint(data.length_row)
         self._fixed = np.zeros(data.n_arcs, dtype=bool)
         self._cuts = 0
-        self._interrupter: SolveInterrupter | None = None
-        self._saved_stderr: int | None = None
-        self.interrupted = False
-        """Whether MathOpt reported the last solve as ended by its interrupter."""
+        self._stopping = False
 
     def add_no_good(self, columns: np.ndarray) -> None:
         """Add ``sum(x[columns]) <= len(columns) - 1`` to the MathOpt model."""
@@ -109,49 +102,24 @@ class ScipBackend(Backend):
         if math.isfinite(request.cutoff):
             cut = model.add_linear_constraint(objective <= float(request.cutoff), name="cutoff")
         self._set_bounds(request)
-        self._interrupter, self.interrupted = SolveInterrupter(), False
+        self._stopping = False
         params, hint = _parameters(request), self._hint(request)
         log = self._log if self.progress is not None else None
         began = time.perf_counter()
-        try:
-            result = run_stoppable(
-                lambda: mathopt.solve(
-                    model,
-                    mathopt.SolverType.GSCIP,
-                    params=params,
-                    model_params=hint,
-                    msg_cb=log,
-                    interrupter=self._interrupter,
-                ),
-                self.stop,
-            )
-        finally:
-            self._restore_stderr()
+        result = run_stoppable(
+            lambda: mathopt.solve(
+                model, mathopt.SolverType.GSCIP, params=params, model_params=hint, msg_cb=log
+            ),
+            self.stop,
+        )
         runtime = time.perf_counter() - began
         if cut is not None:
             model.delete_linear_constraint(cut)
         return self._outcome(result, request, cost, runtime)
 
     def stop(self) -> None:
-        """Ask the running solve to end at SCIP's next check (module docstring)."""
-        if self._interrupter is None:
-            return
-        try:
-            sys.stderr.flush()
-            fd = sys.stderr.fileno()
-            saved = os.dup(fd)
-            with open(os.devnull, "w") as null:
-                os.dup2(null.fileno(), fd)
-            self._saved_stderr = saved
-        except (AttributeError, OSError, ValueError):
-            pass  # no C-level standard error to quiet
-        self._interrupter.interrupt()
-
-    def _restore_stderr(self) -> None:
-        if self._saved_stderr is not None:
-            os.dup2(self._saved_stderr, sys.stderr.fileno())
-            os.close(self._saved_stderr)
-            self._saved_stderr = None
+        """Silence the interrupted solve's progress (SCIP runs on: module docstring)."""
+        self._stopping = True
 
     def _set_bounds(self, request: SolveRequest) -> None:
         """The ε and length rows' bounds and the eliminated arcs of this solve."""
@@ -174,7 +142,7 @@ class ScipBackend(Backend):
         )
 
     def _log(self, lines: list[str]) -> None:
-        if self._interrupter is not None and self._interrupter.interrupted:
+        if self._stopping:
             return  # interrupted: the command's last line has been printed
         for line in lines:
             if line.strip():
@@ -184,7 +152,6 @@ class ScipBackend(Backend):
         self, result: mathopt.SolveResult, request: SolveRequest, cost: np.ndarray, runtime: float
     ) -> MilpSolve:
         reason, limit = result.termination.reason, result.termination.limit
-        self.interrupted = limit == mathopt.Limit.INTERRUPTED
         R = mathopt.TerminationReason
         if reason == R.OPTIMAL:
             tag = Status.OPTIMAL

@@ -20,6 +20,8 @@ from uavplan.solvers import interrupt
 from uavplan.solvers.backends import SolveRequest, highs, make_backend
 from uavplan.solvers.backends.highs import PHASES
 
+from helpers import random_instance
+
 HANG_GUARD = 600.0
 """Seconds to wait for an interrupted solver to return before the test fails (not a margin:
 a stop that works returns long before)."""
@@ -112,12 +114,14 @@ def test_highs_stops_an_lp_in_its_iterations(dataset1, solver, phase):
     assert backend.stop_flag.stopped_in == phase
 
 
-def test_scip_is_stopped_by_its_interrupter(dataset1):
-    """A signal during SCIP's solve trips MathOpt's interrupter, and SCIP ends."""
+def test_scip_releases_the_caller_and_runs_on_in_its_thread():
+    """A signal during SCIP's solve raises in the caller at once and silences the solve's
+    progress; SCIP, which cannot be stopped (see its module), ends in its own thread."""
     once = Once()
-    backend = make_backend("ortools-scip", dataset1, build_milp(dataset1, "big-m"), once)
+    inst = random_instance(2)
+    backend = make_backend("ortools-scip", inst, build_milp(inst, "big-m"), once)
     interrupted(lambda: backend.solve(FEWEST))
-    assert once.sent.is_set() and backend._interrupter.interrupted
+    assert once.sent.is_set() and backend._stopping
 
 
 def test_cpsat_is_stopped_by_stop_search(dataset1):
