@@ -1,7 +1,6 @@
 """The boundary sweep script runs every method, prints its table, and exits 0 only when no
 method disagrees with brute force."""
 
-import subprocess
 import sys
 from pathlib import Path
 
@@ -9,15 +8,13 @@ ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "boundary_sweep.py"
 
 
-def sweep(*args):
-    return subprocess.run(
-        [sys.executable, str(SCRIPT), *args], capture_output=True, text=True, timeout=300
-    )
+def sweep(processes, *args):
+    return processes.run([sys.executable, str(SCRIPT), *args], capture_output=True, text=True)
 
 
-def test_a_small_sweep_finds_nothing_and_exits_0():
+def test_a_small_sweep_finds_nothing_and_exits_0(processes):
     """Five instances per problem: a row per method, every count 0, the CLI's codes 0 or 1."""
-    out = sweep("--p1", "5", "--p2", "5", "--p3", "5", "--cli", "2")
+    out = sweep(processes, "--p1", "5", "--p2", "5", "--p3", "5", "--cli", "2")
     assert out.returncode == 0, out.stdout + out.stderr
     rows = [
         line.split()
@@ -31,7 +28,7 @@ def test_a_small_sweep_finds_nothing_and_exits_0():
     assert "3:" not in codes
 
 
-def test_a_disagreement_exits_3(tmp_path):
+def test_a_disagreement_exits_3(tmp_path, processes):
     """A method that drops the last point of its front is counted and fails the sweep."""
     wrapper = tmp_path / "wrong.py"
     wrapper.write_text(
@@ -48,7 +45,7 @@ def test_a_disagreement_exits_3(tmp_path):
         f"runpy.run_path({str(SCRIPT)!r}, run_name='__main__')\n",
         encoding="utf-8",
     )
-    out = subprocess.run([sys.executable, str(wrapper)], capture_output=True, text=True)
+    out = processes.run([sys.executable, str(wrapper)], capture_output=True, text=True)
     assert out.returncode == 3, out.stdout + out.stderr
     label = next(line.split() for line in out.stdout.splitlines() if " label " in line)
     assert int(label[-3]) > 0

@@ -1,15 +1,14 @@
 """The methods page of the docs is the registry's own table (it cannot drift)."""
 
-import subprocess
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_docs_methods_page_is_generated_from_the_registry():
+def test_docs_methods_page_is_generated_from_the_registry(processes):
     """scripts/methods_table.py --check finds docs/methods.md equal to what it writes."""
-    out = subprocess.run(
+    out = processes.run(
         [sys.executable, str(ROOT / "scripts" / "methods_table.py"), "--check"],
         capture_output=True,
         text=True,

@@ -3,7 +3,6 @@
 import errno
 import os
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -89,7 +88,7 @@ def test_a_failed_write_is_an_output_error_and_the_target_stays(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("setpriv") is None, reason="needs setpriv to drop privileges")
-def test_a_read_only_folder_is_refused_without_privileges(tmp_path):
+def test_a_read_only_folder_is_refused_without_privileges(tmp_path, processes):
     """In a folder without write permission (checked in a process that cannot override file
     permissions, as root otherwise can), check_target refuses with the system's reason."""
     folder = tmp_path / "ro"
@@ -101,7 +100,7 @@ def test_a_read_only_folder_is_refused_without_privileges(tmp_path):
         "except OutputError as e:\n    print(e)\n"
     )
     drop = ["setpriv", "--bounding-set=-dac_override,-dac_read_search", "--"]
-    out = subprocess.run([*drop, sys.executable, "-c", code], capture_output=True, text=True)
+    out = processes.run([*drop, sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.strip().endswith(
         f"x.csv: cannot create a file in folder {str(folder)!r} (Permission denied)"
     ), out.stdout + out.stderr

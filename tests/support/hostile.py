@@ -19,6 +19,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from processes import HANG_GUARD, Processes, terminal_sigint
+
 DATA = Path(__file__).resolve().parents[2] / "data"
 PATH1 = "0,503,294,91,607,540,250,340,277,612"
 """Data set 1's optimum with 8 corrections."""
@@ -52,8 +54,15 @@ class Outcome:
     files: list[str]  # the folder's files afterwards, hidden ones included
 
 
-def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
-    """Run ``case`` in ``folder`` (its setup first)."""
+def run(case: Case, folder: Path, processes: Processes | None = None) -> Outcome:
+    """Run ``case`` in ``folder`` (its setup first), through ``processes`` (the test's
+    fixture, which ends the process whatever happens; without one, ended here)."""
+    if processes is None:
+        own = Processes()
+        try:
+            return run(case, folder, own)
+        finally:
+            own.end_all()
     if case.setup is not None:
         case.setup(folder)
     before = {name: (folder / name).read_bytes() for name in case.untouched}
@@ -61,13 +70,13 @@ def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
     if case.unprivileged:
         argv = NO_PRIVILEGE + argv
     stdout = open(case.stdout, "w") if case.stdout else subprocess.PIPE  # noqa: SIM115
-    proc = subprocess.Popen(
+    proc = processes.start(
         argv,
         cwd=folder,
         stdout=stdout,
         stderr=subprocess.PIPE,
         text=True,
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+        preexec_fn=terminal_sigint,
     )
     try:
         if case.close_stdout and proc.stdout is not None:
@@ -87,10 +96,10 @@ def run(case: Case, folder: Path, timeout: float = 300) -> Outcome:
         if case.close_stdout:
             assert proc.stderr is not None
             err += proc.stderr.read()
-            proc.wait(timeout=timeout)
+            proc.wait(timeout=HANG_GUARD)
             out = ""
         else:
-            out, rest = proc.communicate(timeout=timeout)
+            out, rest = proc.communicate(timeout=HANG_GUARD)
             err += rest
     finally:
         if case.stdout:

@@ -7,7 +7,6 @@ import json
 import os
 import re
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -128,17 +127,15 @@ def test_the_docstrings_example_runs(dataset1):
 
 
 @pytest.mark.parametrize("module", MODULES)
-def test_module_imports_first(module):
+def test_module_imports_first(module, processes):
     """The module imports first, at the clone's root, loading no top-level model or solvers."""
     code = f"import sys, {module}; print([m for m in {TOP_LEVEL_FOLDERS!r} if m in sys.modules])"
-    out = subprocess.run(
-        [sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120
-    )
+    out = processes.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
 
 
-def test_installed_wheel_works_outside_the_repository(tmp_path):
+def test_installed_wheel_works_outside_the_repository(tmp_path, processes):
     """An installed wheel works anywhere, and nothing in the clone's root shadows it."""
     wheels, site, src = tmp_path / "wheels", tmp_path / "site", tmp_path / "src"
     # Build from a copy, so the build leaves nothing (build/, *.egg-info) in the source tree.
@@ -151,10 +148,10 @@ def test_installed_wheel_works_outside_the_repository(tmp_path):
     )
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
     build = ["wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(wheels), str(src)]
-    subprocess.run([*pip, *build], check=True, cwd=tmp_path, capture_output=True)
+    processes.run([*pip, *build], check=True, cwd=tmp_path, capture_output=True)
     wheel = next(wheels.glob("uavplan-*.whl"))
     install = ["install", "--quiet", "--no-deps", "--target", str(site), str(wheel)]
-    subprocess.run([*pip, *install], check=True, capture_output=True)
+    processes.run([*pip, *install], check=True, capture_output=True)
     assert {p.name for p in site.iterdir()} - {"bin"} == {"uavplan", "uavplan-0.1.0.dist-info"}
     # PEP 561: downstream type checkers read the package's annotations
     assert (site / "uavplan" / "py.typed").is_file()
@@ -168,7 +165,7 @@ def test_installed_wheel_works_outside_the_repository(tmp_path):
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     code = "import uavplan, sys; print(uavplan.__file__); print(uavplan.load('dataset2').n)"
-    out = subprocess.run(
+    out = processes.run(
         [sys.executable, "-c", code],
         cwd=elsewhere,
         env=env,
@@ -178,7 +175,7 @@ def test_installed_wheel_works_outside_the_repository(tmp_path):
     )
     where, n = out.stdout.split()
     assert where.startswith(str(site)) and n == "327"
-    cli = subprocess.run(
+    cli = processes.run(
         [sys.executable, "-m", "uavplan", "solve", "dataset2", "--json"],
         cwd=elsewhere,
         env=env,
@@ -191,7 +188,7 @@ def test_installed_wheel_works_outside_the_repository(tmp_path):
         "import json, uavplan, uavplan.heuristics, uavplan.cli; "
         "print(json.dumps([m.__file__ for m in (uavplan, uavplan.heuristics, uavplan.cli)]))"
     )
-    out = subprocess.run(
+    out = processes.run(
         [sys.executable, "-c", code],
         cwd=ROOT,
         env=env,

@@ -2,7 +2,6 @@
 of them, and neither does a label solve (the command line's common path)."""
 
 import json
-import subprocess
 import sys
 
 import pytest
@@ -11,35 +10,35 @@ LAZY = ("pandas", "highspy", "matplotlib", "plotly", "ortools", "cvxpy", "jsonsc
 """What ``import uavplan, uavplan.cli`` leaves to the functions that use it."""
 
 
-def _loaded(code: str) -> set[str]:
+def _loaded(processes, code: str) -> set[str]:
     """The ``LAZY`` modules loaded after running ``code`` in a fresh interpreter."""
     probe = f"{code}\nimport json, sys\nprint(json.dumps(sorted(sys.modules)))"
-    out = subprocess.run(
+    out = processes.run(
         [sys.executable, "-c", probe], check=True, capture_output=True, text=True
     ).stdout
     modules = json.loads(out.splitlines()[-1])
     return {m for m in modules if m.split(".")[0] in LAZY}
 
 
-def test_importing_the_package_and_its_command_line_loads_no_heavy_library():
-    assert _loaded("import uavplan, uavplan.cli") == set()
+def test_importing_the_package_and_its_command_line_loads_no_heavy_library(processes):
+    assert _loaded(processes, "import uavplan, uavplan.cli") == set()
 
 
-def test_checking_a_path_from_the_command_line_loads_neither_pandas_nor_scipy():
+def test_checking_a_path_from_the_command_line_loads_neither_pandas_nor_scipy(processes):
     path = "0,503,294,91,607,540,250,340,277,612"
     argv = ["check", "dataset1", "--path", path]
     code = f"import uavplan.cli\nassert uavplan.cli.main({argv!r}) == 0"
     probe = f"{code}\nimport json, sys\nprint(json.dumps(sorted(sys.modules)))"
-    out = subprocess.run(
+    out = processes.run(
         [sys.executable, "-c", probe], check=True, capture_output=True, text=True
     ).stdout
     loaded = {m.split(".")[0] for m in json.loads(out.splitlines()[-1])}
     assert loaded & {*LAZY, "scipy"} == set()
 
 
-def test_a_label_solve_from_the_command_line_loads_no_heavy_library():
+def test_a_label_solve_from_the_command_line_loads_no_heavy_library(processes):
     code = "import uavplan.cli\nassert uavplan.cli.main(['solve', 'dataset1', '--quiet']) == 0"
-    assert _loaded(code) == set()
+    assert _loaded(processes, code) == set()
 
 
 @pytest.mark.parametrize(
@@ -49,5 +48,5 @@ def test_a_label_solve_from_the_command_line_loads_no_heavy_library():
         ("uavplan.solve(uavplan.load('dataset1')).to_frame()", "pandas"),
     ],
 )
-def test_the_functions_that_need_a_library_still_load_it(code, module):
-    assert module in _loaded(f"import uavplan\n{code}")
+def test_the_functions_that_need_a_library_still_load_it(code, module, processes):
+    assert module in _loaded(processes, f"import uavplan\n{code}")

@@ -1,6 +1,5 @@
 """Tests of the HiGHS backend: repeatable solves, and MIP starts that do not end the search."""
 
-import subprocess
 import sys
 
 import numpy as np
@@ -40,14 +39,14 @@ def test_a_mip_start_does_not_end_at_the_start(formulation, seed):
     assert s.objective == pytest.approx(best, rel=1e-9)
 
 
-def test_quiet_stdout_silences_the_c_level_stream():
+def test_quiet_stdout_silences_the_c_level_stream(processes):
     """What the solver prints to the C-level stdout inside quiet_stdout does not show (in a
     fresh process, whose stdout is a real file descriptor)."""
     code = (
         "import os\nfrom uavplan.solvers.backends.highs import quiet_stdout\n"
         "with quiet_stdout():\n    os.write(1, b'banner\\n')\nprint('after')\n"
     )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    out = processes.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0 and out.stdout == "after\n"
 
 

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from processes import HANG_GUARD
 
 from uavplan.model import load
 from uavplan.model.own_format import own_text
@@ -70,22 +71,21 @@ def test_quiet_says_nothing_and_still_writes(run_cli, dataset2):
     assert (ran.folder / "d2.csv").read_text(encoding="utf-8") == own_text(dataset2)
 
 
-def test_a_pipe_of_two_commands_solves_what_the_first_wrote(tmp_path):
+def test_a_pipe_of_two_commands_solves_what_the_first_wrote(tmp_path, processes):
     """uavplan convert dataset2 -o - | uavplan solve - --json: the instance crosses the pipe."""
-    first = subprocess.Popen(
+    first = processes.start(
         [sys.executable, "-m", "uavplan", "convert", "dataset2", "-o", "-"],
         stdout=subprocess.PIPE,
         cwd=tmp_path,
     )
-    second = subprocess.run(
+    second = processes.run(
         [sys.executable, "-m", "uavplan", "solve", "-", "--json", "--quiet"],
         stdin=first.stdout,
         capture_output=True,
         text=True,
         cwd=tmp_path,
-        timeout=120,
     )
-    assert first.wait(timeout=60) == 0 and second.returncode == 0, second.stderr
+    assert first.wait(timeout=HANG_GUARD) == 0 and second.returncode == 0, second.stderr
     answer = json.loads(second.stdout)
     assert (answer["instance"], answer["front"][0]["corrections"]) == ("dataset2", 12)
     assert list(tmp_path.iterdir()) == []

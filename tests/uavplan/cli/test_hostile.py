@@ -9,12 +9,12 @@ from hostile import CASES, run
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
-def test_each_case_has_its_exit_code_and_one_line(case, tmp_path):
+def test_each_case_has_its_exit_code_and_one_line(case, tmp_path, processes):
     """The exit code and the first stderr line are the case's; a failure says one line only,
     and a file the case keeps is byte for byte as it was."""
     if case.unprivileged and shutil.which("setpriv") is None:
         pytest.skip("needs setpriv to drop the privilege of overriding file permissions")
-    got = run(case, tmp_path)
+    got = run(case, tmp_path, processes)
     assert got.code == case.code, (got.first, got.out[:200])
     assert got.first.startswith(case.stderr), got.first
     assert not got.traceback

@@ -2,7 +2,6 @@
 installed ``uavplan`` script and ``python -m uavplan`` running it."""
 
 import importlib
-import subprocess
 import sys
 from pathlib import Path
 
@@ -123,22 +122,20 @@ def test_help_exits_0(capsys):
 
 
 @pytest.mark.parametrize("launcher", [[UAVPLAN], [sys.executable, "-m", "uavplan"]])
-def test_the_script_and_python_m_exit_with_mains_code(tmp_path, launcher):
+def test_the_script_and_python_m_exit_with_mains_code(tmp_path, launcher, processes):
     """The installed script and `python -m uavplan` run main and exit with its code."""
-    ok = subprocess.run(
+    ok = processes.run(
         [*launcher, "check", "--path", PATH],
         cwd=tmp_path,
         capture_output=True,
         text=True,
-        timeout=120,
     )
     assert ok.returncode == 0 and "feasible" in ok.stdout
-    bad = subprocess.run(
+    bad = processes.run(
         [*launcher, "check", "--path", "0,x"],
         cwd=tmp_path,
         capture_output=True,
         text=True,
-        timeout=120,
     )
     assert bad.returncode == 2 and bad.stdout == ""
     assert bad.stderr.startswith("uavplan: error: --path:") and bad.stderr.count("\n") == 1

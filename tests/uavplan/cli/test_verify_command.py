@@ -98,20 +98,19 @@ def test_the_certificate_target_is_refused_before_solving(run_cli):
     assert ran.written() == []
 
 
-def test_a_certificate_of_standard_input_records_no_source(tmp_path):
+def test_a_certificate_of_standard_input_records_no_source(tmp_path, processes):
     """An instance read from '-' cannot be reopened: the certificate names no source, and
     verify is given the instance instead."""
-    import subprocess
     import sys
 
     uavplan = [sys.executable, "-m", "uavplan"]
-    text = subprocess.run([*uavplan, "convert", "dataset2", "-o", "-"], capture_output=True,
+    text = processes.run([*uavplan, "convert", "dataset2", "-o", "-"], capture_output=True,
                           text=True, check=True).stdout  # fmt: skip
-    ran = subprocess.run([*uavplan, "solve", "-", "--certificate", "c.json", "--quiet"],
+    ran = processes.run([*uavplan, "solve", "-", "--certificate", "c.json", "--quiet"],
                          input=text, capture_output=True, text=True, cwd=tmp_path)  # fmt: skip
     assert ran.returncode == 0, ran.stderr
     assert json.loads((tmp_path / "c.json").read_text())["instance"]["source"] is None
-    ran = subprocess.run([*uavplan, "verify", "c.json", "dataset2", "--quiet"],
+    ran = processes.run([*uavplan, "verify", "c.json", "dataset2", "--quiet"],
                          capture_output=True, text=True, cwd=tmp_path)  # fmt: skip
     assert (ran.returncode, ran.stdout) == (0, "certificate: every claim holds\n")
 
