@@ -15,8 +15,9 @@ its own and keeps the main thread in Python, waiting for it:
   :data:`GRACE` seconds for it to return;
 * the exception goes on either way, so the command unwinds (every output removed or whole) and
   exits. A solver that has not returned by then is left to finish its current step in its
-  thread (a daemon); :func:`abandoned` says so, and the command line then ends the process
-  with :func:`os._exit` after its line, so that no exit handler runs beside it.
+  thread (a daemon); :func:`abandoned` says so. The command line ends an interrupted process
+  with :func:`os._exit` after its line, so that no exit handler runs beside such a thread; a
+  program that catches the interrupt and goes on may call :func:`join_abandoned` first.
 
 The solver's thread blocks SIGINT and SIGTERM, and so do the threads it starts, so the signal
 always reaches a thread that can act on it. How soon each solver honours ``stop`` is its own:
@@ -37,7 +38,7 @@ T = TypeVar("T")
 SIGNALS = (signal.SIGINT, signal.SIGTERM)
 """The signals that interrupt a solve."""
 
-GRACE = 0.3
+GRACE = 0.2
 """Seconds an interrupted call is given to return after its ``stop``."""
 
 POLL = 0.05

@@ -152,6 +152,36 @@ class Signals:
             signal.signal(s, handler)
 
 
+class _Stderr:
+    """Standard error, noting whether the last text written left a line open: a signal can cut
+    a progress line between its text and its newline (``print`` writes them apart)."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self._stream = stream
+        self.line_open = False
+
+    def write(self, text: str) -> int:
+        written = self._stream.write(text)
+        if text:
+            self.line_open = not text.endswith("\n")
+        return int(written)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)
+
+
+@contextmanager
+def tracked_stderr() -> Iterator[_Stderr]:
+    """Route standard error through :class:`_Stderr` for the command's duration."""
+    real = sys.stderr
+    tracked = _Stderr(real)
+    sys.stderr = tracked  # type: ignore[assignment]
+    try:
+        yield tracked
+    finally:
+        sys.stderr = real
+
+
 def debugging(argv: list[str]) -> bool:
     """Whether to print a bug's traceback: ``--debug`` given or :data:`DEBUG_ENV` set."""
     return "--debug" in argv or os.environ.get(DEBUG_ENV, "") not in ("", "0")
@@ -207,10 +237,14 @@ def silence_stdout() -> None:
         pass
 
 
-def report(code: int, line: str | None, exc: BaseException, debug: bool) -> None:
-    """Print the command's line on stderr, with the traceback of a bug when ``debug``."""
+def report(
+    code: int, line: str | None, exc: BaseException, debug: bool, line_open: bool = False
+) -> None:
+    """Print the command's line on stderr, with the traceback of a bug when ``debug``; on a
+    line of its own when a progress line was left open (``line_open``)."""
     if line is not None:
-        print(line, file=sys.stderr, flush=True)
+        sys.stderr.write(("\n" if line_open else "") + line + "\n")
+        sys.stderr.flush()
     if debug and code == 3:
         traceback.print_exception(type(exc), exc, exc.__traceback__, file=sys.stderr)
 
@@ -226,4 +260,5 @@ __all__ = [
     "StdoutClosed",
     "debugging",
     "exit_code",
+    "tracked_stderr",
 ]

@@ -34,6 +34,7 @@ from .failures import (
     guarded_stdout,
     report,
     silence_stdout,
+    tracked_stderr,
 )
 from .parser import build_parser, joined_values
 from .usage import UsageError
@@ -58,10 +59,12 @@ def run(argv: list[str], program: bool = False) -> int:
 
     ``program``: this is the process's own command line (:func:`uavplan.cli.main` without
     arguments), which ends when ``run`` returns: SIGINT and SIGTERM then stay ignored from the
-    start of the exit path on, and an interrupted solver still running in its thread
-    (:func:`~uavplan.solvers.interrupt.abandoned`) is left behind by ending the process here.
+    start of the exit path on, and an interrupted command ends the process here, once its
+    line is out: an interrupted solver may still be running in its thread
+    (:func:`~uavplan.solvers.interrupt.abandoned`), and the interpreter's own shutdown, which
+    has nothing left to clean, would add a few hundred milliseconds on a busy machine.
     """
-    with Signals(keep_held=program) as signals:
+    with Signals(keep_held=program) as signals, tracked_stderr() as stderr:
         try:
             with guarded_stdout():
                 args = build_parser().parse_args(joined_values(argv))
@@ -81,16 +84,16 @@ def run(argv: list[str], program: bool = False) -> int:
                 isinstance(exc, OutputError) and exc.path == STDOUT
             ):
                 silence_stdout()
-            report(code, line, exc, debugging(argv))
-            if program and abandoned():
+            report(code, line, exc, debugging(argv), stderr.line_open)
+            if program and (abandoned() or signals.received is not None):
                 _leave(code)
             return code
 
 
 def _leave(code: int) -> NoReturn:
-    """End the process now, with ``code``: a solver's C code is still running in a thread of
-    its own, and must not meet the interpreter's exit handlers (every output has been
-    removed or written whole while the exception unwound)."""
+    """End the process now, with ``code``: every output has been removed or written whole
+    while the exception unwound, and a solver's C code still running in a thread of its own
+    must not meet the interpreter's exit handlers."""
     with contextlib.suppress(Exception):
         sys.stderr.flush()
     with contextlib.suppress(Exception):
