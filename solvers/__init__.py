@@ -6,8 +6,8 @@
   :mod:`.status`, :mod:`.result` (its JSON document: :mod:`.result_json`), :mod:`.tolerance`.
 * Problem 1: label-setting (:mod:`.label_setting`, :mod:`.label_layers`, :mod:`.dominance`,
   :mod:`.known_paths`), the MILP (:mod:`.milp_run`, :mod:`.milp_drivers`, :mod:`.eq14`,
-  :mod:`.backends`), :mod:`.model_export` (the MILP as an MPS or LP file) and
-  :mod:`.path_listing`.
+  :mod:`.backends`, each solver call interruptible by :mod:`.interrupt`), :mod:`.model_export`
+  (the MILP as an MPS or LP file) and :mod:`.path_listing`.
 * Problem 2: :mod:`.turning_labels` and :mod:`.turning_milp` over :mod:`.turning_front`, with
   :mod:`.cost_to_go`.
 * Problem 3: :mod:`.certain_front`, :mod:`.probability_front` over :mod:`.outcome_search`
