@@ -9,6 +9,11 @@
 ``cvxpy``          HiGHS through cvxpy (the teaching model)    not honoured (see its module)
 =================  ==========================================  ==========================
 
+Every backend's solver call goes through :func:`~uavplan.solvers.interrupt.run_stoppable`:
+SIGINT and SIGTERM raise in the caller at once, whatever the solver is doing, and the solver
+is asked to stop -- HiGHS (also under cvxpy) at its next LP iteration or MIP check, CP-SAT at
+once, SCIP not at all (it runs on in its thread; see :mod:`.scip`). Each module says how.
+
 Backends are imported on first use, so ``import uavplan`` does not load OR-Tools or cvxpy.
 """
 
