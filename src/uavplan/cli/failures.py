@@ -161,9 +161,11 @@ class _Stderr:
         self.line_open = False
 
     def write(self, text: str) -> int:
+        if not text:
+            return 0
+        self.line_open = True  # until the text is out: a signal may come in between
         written = self._stream.write(text)
-        if text:
-            self.line_open = not text.endswith("\n")
+        self.line_open = not text.endswith("\n")
         return int(written)
 
     def __getattr__(self, name: str) -> Any:
