@@ -24,6 +24,17 @@ def test_importing_the_package_and_its_command_line_loads_no_heavy_library(proce
     assert _loaded(processes, "import uavplan, uavplan.cli") == set()
 
 
+def test_the_command_line_module_loads_nothing_before_its_signal_handlers(processes):
+    """``import uavplan.cli`` (what the console script runs before ``main``) loads neither
+    numpy nor any module of the package beyond the two it needs, so ``main`` installs its
+    SIGINT and SIGTERM handlers before the heavy imports."""
+    probe = "import json, sys, uavplan.cli\nprint(json.dumps(sorted(sys.modules)))"
+    out = processes.run([sys.executable, "-c", probe], check=True, capture_output=True, text=True)
+    modules = set(json.loads(out.stdout.splitlines()[-1]))
+    assert "numpy" not in modules
+    assert {m for m in modules if m.startswith("uavplan")} == {"uavplan", "uavplan.cli"}
+
+
 def test_checking_a_path_from_the_command_line_loads_neither_pandas_nor_scipy(processes):
     path = "0,503,294,91,607,540,250,340,277,612"
     argv = ["check", "dataset1", "--path", path]
