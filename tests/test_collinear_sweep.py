@@ -1,7 +1,6 @@
 """The near-collinear sweep script certifies each instance through the command line, prints
 its table, and exits 0 only when no run ends in exit 3."""
 
-import subprocess
 import sys
 from pathlib import Path
 
@@ -9,13 +8,12 @@ ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "scripts" / "collinear_sweep.py"
 
 
-def test_a_small_sweep_has_no_exit_3():
+def test_a_small_sweep_has_no_exit_3(processes):
     """Six, three and three instances: a row per problem and objective, no exit 3."""
-    out = subprocess.run(
+    out = processes.run(
         [sys.executable, str(SCRIPT), "--p1", "6", "--p2", "3", "--p3", "3"],
         capture_output=True,
         text=True,
-        timeout=300,
     )
     assert out.returncode == 0, out.stdout + out.stderr
     rows = [

@@ -10,6 +10,16 @@ Cutoff: a row ``objective <= cutoff`` added for the solve and deleted after it. 
 ``cutoff_limit`` cannot be used: when SCIP stops on it, OR-Tools 9.15's Python layer fails to
 parse the termination, ``ValueError: 12 is not a valid Limit``.) MIP start: a MathOpt
 ``SolutionHint`` with every column. Progress: SCIP's log lines through ``msg_cb``.
+
+Interrupts: ``mathopt.solve`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`, so
+SIGINT or SIGTERM raises in the caller at once; SCIP itself is not stopped. MathOpt's
+``SolveInterrupter`` would stop it, but with OR-Tools 9.15 merely passing one makes every solve
+print two error lines from gSCIP's event handler ("SCIPcatchEvent does not support variable or
+row change events") on the C-level standard error. So an interrupted SCIP solve runs on in its
+thread to its end or its time limit (:func:`~uavplan.solvers.interrupt.abandoned`), and the
+command line, which exits next, ends the process at once. SCIP's own Ctrl-C handler is
+switched off (``misc/catchctrlc``): it would take SIGINT from Python, end the solve as if by a
+limit, and the command would go on to its next solve.
 """
 
 from __future__ import annotations
@@ -25,6 +35,7 @@ from ortools.math_opt.solvers.gscip import gscip_pb2
 
 from ...model import Instance
 from ...model.formulation import MilpData
+from ..interrupt import run_stoppable
 from ..status import Status
 from .base import Backend, MilpSolve, Progress, SolveRequest, relative_gap
 
@@ -68,6 +79,7 @@ class ScipBackend(Backend):
         self.length_row = self.model.get_linear_constraint(data.length_row)
         self._fixed = np.zeros(data.n_arcs, dtype=bool)
         self._cuts = 0
+        self._stopping = False
 
     def add_no_good(self, columns: np.ndarray) -> None:
         """Add ``sum(x[columns]) <= len(columns) - 1`` to the MathOpt model."""
@@ -90,18 +102,24 @@ class ScipBackend(Backend):
         if math.isfinite(request.cutoff):
             cut = model.add_linear_constraint(objective <= float(request.cutoff), name="cutoff")
         self._set_bounds(request)
+        self._stopping = False
+        params, hint = _parameters(request), self._hint(request)
+        log = self._log if self.progress is not None else None
         began = time.perf_counter()
-        result = mathopt.solve(
-            model,
-            mathopt.SolverType.GSCIP,
-            params=_parameters(request),
-            model_params=self._hint(request),
-            msg_cb=self._log if self.progress is not None else None,
+        result = run_stoppable(
+            lambda: mathopt.solve(
+                model, mathopt.SolverType.GSCIP, params=params, model_params=hint, msg_cb=log
+            ),
+            self.stop,
         )
         runtime = time.perf_counter() - began
         if cut is not None:
             model.delete_linear_constraint(cut)
         return self._outcome(result, request, cost, runtime)
+
+    def stop(self) -> None:
+        """Silence the interrupted solve's progress (SCIP runs on: module docstring)."""
+        self._stopping = True
 
     def _set_bounds(self, request: SolveRequest) -> None:
         """The ε and length rows' bounds and the eliminated arcs of this solve."""
@@ -124,6 +142,8 @@ class ScipBackend(Backend):
         )
 
     def _log(self, lines: list[str]) -> None:
+        if self._stopping:
+            return  # interrupted: the command's last line has been printed
         for line in lines:
             if line.strip():
                 self.say(f"SCIP {line.rstrip()}")
@@ -158,6 +178,7 @@ def _parameters(request: SolveRequest) -> mathopt.SolveParameters:
     """SCIP's settings: tight feasibility, tight gaps, one thread, seed 0, the time limit."""
     gscip = gscip_pb2.GScipParameters()
     gscip.real_params["numerics/feastol"] = 1e-9
+    gscip.bool_params["misc/catchctrlc"] = False  # SIGINT is Python's (module docstring)
     params = mathopt.SolveParameters(
         threads=1,
         random_seed=0,

@@ -3,7 +3,6 @@
 import errno
 import os
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -98,7 +97,7 @@ def test_a_failed_write_is_an_output_error_and_the_target_stays(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("setpriv") is None, reason="needs setpriv to drop privileges")
-def test_a_read_only_folder_is_refused_without_privileges(tmp_path):
+def test_a_read_only_folder_is_refused_without_privileges(tmp_path, processes):
     """In a folder without write permission (checked in a process that cannot override file
     permissions, as root otherwise can), check_target refuses with the system's reason."""
     folder = tmp_path / "ro"
@@ -110,7 +109,7 @@ def test_a_read_only_folder_is_refused_without_privileges(tmp_path):
         "except OutputError as e:\n    print(e)\n"
     )
     drop = ["setpriv", "--bounding-set=-dac_override,-dac_read_search", "--"]
-    out = subprocess.run([*drop, sys.executable, "-c", code], capture_output=True, text=True)
+    out = processes.run([*drop, sys.executable, "-c", code], capture_output=True, text=True)
     assert out.stdout.strip().endswith(
         f"x.csv: cannot create a file in folder {str(folder)!r} (Permission denied)"
     ), out.stdout + out.stderr
@@ -167,7 +166,7 @@ def test_a_fifo_swapped_in_after_the_stat_is_refused_by_what_was_opened(fifo, mo
         pass
 
 
-def test_a_fifo_never_blocks_a_reader_without_a_writer(tmp_path):
+def test_a_fifo_never_blocks_a_reader_without_a_writer(tmp_path, processes):
     """Reading a FIFO nobody writes to ends at once in a refusal (in a child process with a
     timeout, so that a regression fails the test instead of hanging it)."""
     os.mkfifo(tmp_path / "f")
@@ -175,15 +174,10 @@ def test_a_fifo_never_blocks_a_reader_without_a_writer(tmp_path):
         "from uavplan.model.files import read_input\n"
         "try:\n    read_input('f')\nexcept OSError as e:\n    print(e.strerror)"
     )
-    proc = subprocess.Popen(
-        [sys.executable, "-c", code], cwd=tmp_path, stdout=subprocess.PIPE, text=True
+    done = processes.run(
+        [sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=60
     )
-    try:
-        out, _ = proc.communicate(timeout=60)
-    finally:
-        proc.kill()
-        proc.wait()
-    assert out.startswith("is not a regular file")
+    assert done.stdout.startswith("is not a regular file")
 
 
 def test_same_file_sees_through_links_and_unresolved_names(tmp_path):

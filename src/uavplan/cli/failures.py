@@ -116,11 +116,23 @@ class Signals:
 
     ``received`` keeps the first signal, so that an interrupt which a solver's C code turned
     into an error of its own (HiGHS reports "Solve error") still ends as an interrupt.
+    :meth:`hold` starts the exit path: from then on both signals are ignored, so that nothing
+    cuts the command's last line short or turns its exit code into a traceback's 1. With
+    ``keep_held`` (the process's own command line, which ends next) they stay ignored after the
+    block; otherwise the previous handlers are restored.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, keep_held: bool = False) -> None:
         self.received: int | None = None
+        self.keep_held = keep_held
         self._previous: dict[int, Any] = {}
+        self._held = False
+
+    def hold(self) -> None:
+        """Ignore SIGINT and SIGTERM from now on (the exit path has started)."""
+        self._held = True
+        for s in self._previous:
+            signal.signal(s, signal.SIG_IGN)
 
     def _handle(self, signum: int, frame: FrameType | None) -> None:
         if self.received is None:
@@ -135,8 +147,42 @@ class Signals:
         return self
 
     def __exit__(self, *exc: object) -> None:
+        if self._held and self.keep_held:
+            return
         for s, handler in self._previous.items():
             signal.signal(s, handler)
+
+
+class _Stderr:
+    """Standard error, noting whether the last text written left a line open: a signal can cut
+    a progress line between its text and its newline (``print`` writes them apart)."""
+
+    def __init__(self, stream: TextIO) -> None:
+        self._stream = stream
+        self.line_open = False
+
+    def write(self, text: str) -> int:
+        if not text:
+            return 0
+        self.line_open = True  # until the text is out: a signal may come in between
+        written = self._stream.write(text)
+        self.line_open = not text.endswith("\n")
+        return int(written)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)
+
+
+@contextmanager
+def tracked_stderr() -> Iterator[_Stderr]:
+    """Route standard error through :class:`_Stderr` for the command's duration."""
+    real = sys.stderr
+    tracked = _Stderr(real)
+    sys.stderr = tracked  # type: ignore[assignment]
+    try:
+        yield tracked
+    finally:
+        sys.stderr = real
 
 
 def debugging(argv: list[str]) -> bool:
@@ -200,10 +246,14 @@ def silence_stdout() -> None:
         pass
 
 
-def report(code: int, line: str | None, exc: BaseException, debug: bool) -> None:
-    """Print the command's line on stderr, with the traceback of a bug when ``debug``."""
+def report(
+    code: int, line: str | None, exc: BaseException, debug: bool, line_open: bool = False
+) -> None:
+    """Print the command's line on stderr, with the traceback of a bug when ``debug``; on a
+    line of its own when a progress line was left open (``line_open``)."""
     if line is not None:
-        print(line, file=sys.stderr, flush=True)
+        sys.stderr.write(("\n" if line_open else "") + line + "\n")
+        sys.stderr.flush()
     if debug and code == 3:
         traceback.print_exception(type(exc), exc, exc.__traceback__, file=sys.stderr)
 
@@ -219,4 +269,5 @@ __all__ = [
     "StdoutClosed",
     "debugging",
     "exit_code",
+    "tracked_stderr",
 ]
