@@ -14,7 +14,7 @@ switches one idea on or off against arc-pair with all its parts:
   (the baseline of the ratios);
 * ``arc-flow, new sweep``: the same model, the shortest-length solve at the sweep's first
   stall and the fewest-corrections solve skipped when an incumbent meets the model's bound
-  (:mod:`uavplan.solvers.milp_drivers`);
+  (:mod:`uavplan.solvers.milp.drivers`);
 * ``arc-pair``: the new default, arc-flow with all three parts of the arc-pair bounds
   (``fix``, ``rows``, ``eliminate``; :mod:`uavplan.model.formulation`), the new sweep;
 * ``arc-pair, shortest first``: the old order of the solves;
@@ -142,8 +142,8 @@ def _configure(
     """Set the arc-pair parts, HiGHS's LP method and the sweep's order in this (fresh)
     process."""
     import uavplan.model.formulation as formulation_module
-    from uavplan.solvers import milp_drivers
-    from uavplan.solvers.backends import highs
+    from uavplan.solvers.milp import drivers as milp_drivers
+    from uavplan.solvers.milp.backends import highs
 
     formulation_module.ARC_PAIR_PARTS = frozenset(parts)
     milp_drivers.SHORTEST_FIRST = shortest_first
@@ -210,8 +210,8 @@ def lp_job(formulation: str, method: str, variant: str, limit: float) -> dict[st
 
     import uavplan
     from uavplan.model.formulation import build_milp
-    from uavplan.solvers.backends.base import SolveRequest
-    from uavplan.solvers.backends.highs import HighsBackend
+    from uavplan.solvers.milp.backends.base import SolveRequest
+    from uavplan.solvers.milp.backends.highs import HighsBackend
 
     inst = uavplan.load("dataset1")
     data = build_milp(inst, formulation)

@@ -1,7 +1,7 @@
 """Does numba earn its place? The label extension kernel in numpy against the same in numba.
 
 Label-setting spends its time in two places: extending a layer's labels along their arcs
-(array arithmetic and filtering, ``solvers.label_layers.extend``) and the exact Pareto merge
+(array arithmetic and filtering, ``solvers.labels.layers.extend``) and the exact Pareto merge
 (sorts). This script swaps ``extend`` for a numba-compiled loop that computes the very same
 candidates, runs the whole front with each on the same instances, checks the fronts are
 identical, and prints both times and their ratio. Compilation is done before timing (a warm-up

@@ -39,7 +39,7 @@ Problem 2
     flies its legs the same way and checks on arrival. A leg whose flight enters a no-fly zone
     is not generated (:meth:`~.walk.ErrorWalk.fly`, the checker's test); the basic A* draws its
     legs from the arcs of Problem 2's relaxation
-    (:func:`~uavplan.solvers.turning_zones.relaxation_of`), which under the geometric model
+    (:func:`~uavplan.solvers.turning.zones.relaxation_of`), which under the geometric model
     keep the chords through zones, since a turning flight may pass around one.
 
 Basic A* ("before improvement")
@@ -62,8 +62,8 @@ import time
 import numpy as np
 
 from ..model import Instance, Turning
-from ..solvers.options import ASTAR_WEIGHTS
-from ..solvers.turning_zones import relaxation_of
+from ..solvers.pipeline.options import ASTAR_WEIGHTS
+from ..solvers.turning.zones import relaxation_of
 from .result import HeuristicResult
 from .walk import ErrorWalk, Heading
 

@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..model import Instance, Turning
-from ..solvers.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE
+from ..solvers.pipeline.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE
 from .adaptive import CROSSOVER, MUTATION, crossover_probability, mutation_probability
 from .ga_problem import GaProblem, Genes
 from .result import HeuristicResult

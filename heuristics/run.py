@@ -6,10 +6,10 @@ import time
 from collections.abc import Callable
 
 from ..model import Instance, Turning, reachability_issue
-from ..solvers.registry import METHODS, options_of
+from ..solvers.pipeline.registry import METHODS, options_of
+from ..solvers.pipeline.task import Task
 from ..solvers.result import Result
-from ..solvers.task import Task
-from ..solvers.turning_zones import relaxation_of
+from ..solvers.turning.zones import relaxation_of
 from .astar import WEIGHT_ROWS, astar
 from .ga import GENERATIONS, POPULATION, PREFERENCE, Generation, genetic_algorithm
 from .result import HeuristicResult

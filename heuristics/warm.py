@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..model import Instance, Turning
-from ..solvers.options import HEURISTIC_STARTS
+from ..solvers.pipeline.options import HEURISTIC_STARTS
 from .astar import WEIGHT_ROWS, astar
 from .ga import genetic_algorithm
 

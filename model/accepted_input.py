@@ -17,7 +17,7 @@ Coordinates, ``|c| <= 1e9`` m
 Turning radius, ``0 < R <= 1e9`` m
     The scale of the coordinates: an arc R·φ is at most 2π·10⁹ m and ``2bR`` at most 7·10¹⁸.
 Limits α1, α2, β1, β2, θ, ``1e-3 <= limit <= 1e6`` units; failure cap ``0 <= cap <= 1e6``
-    CP-SAT holds errors as integers of 10⁻⁶ units (:mod:`uavplan.solvers.backends.cpsat`): a
+    CP-SAT holds errors as integers of 10⁻⁶ units (:mod:`uavplan.solvers.milp.backends.cpsat`): a
     limit is between 10³ and 10¹² steps, so it is resolved and far inside ``int64``. The
     MILP's margin (:data:`~uavplan.model.error_rule.MILP_MARGIN`: 10⁻⁷ of the largest limit,
     at least 10⁻⁷ units) is then at most 10⁻⁴ of a limit of the same scale; limits of very

@@ -199,7 +199,7 @@ def reachability_issue(instance: Instance, cores: bool = False) -> str | None:
     """Return why no path from A to B can exist under the leg-length limits, or ``None``.
 
     ``cores`` says that ``instance`` is a Problem 2 relaxation whose zones are the cores of
-    the real ones (:func:`~uavplan.solvers.turning_zones.relaxation_of`), so that the reason
+    the real ones (:func:`~uavplan.solvers.turning.zones.relaxation_of`), so that the reason
     names them as such.
 
     Only candidate arcs can ever be flown (a leg whose ``delta * d`` alone breaks its head's

@@ -33,7 +33,7 @@ Bounds and relaxations
     loosened by :attr:`ErrorRule.milp_margin` (the strict limit at B included), so that every
     path the checker accepts lies strictly inside the model whatever the solver's tolerances;
     a solution the checker then rejects lies within that margin of a limit, and the MILP
-    drivers cut it off and solve on (:mod:`uavplan.solvers.milp_run`).
+    drivers cut it off and solve on (:mod:`uavplan.solvers.milp.run`).
 """
 
 from __future__ import annotations

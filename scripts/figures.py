@@ -16,7 +16,7 @@ from matplotlib.figure import Figure
 
 import uavplan
 from uavplan import plotting
-from uavplan.solvers.eq14 import weighted_ranges
+from uavplan.solvers.milp.eq14 import weighted_ranges
 
 
 def main() -> None:

@@ -13,8 +13,8 @@ import sys
 from pathlib import Path
 
 from uavplan.model.files import atomic_path
-from uavplan.solvers import registry
-from uavplan.solvers.options import OPTIONS
+from uavplan.solvers.pipeline import registry
+from uavplan.solvers.pipeline.options import OPTIONS
 
 PAGE = Path(__file__).resolve().parents[1] / "docs" / "methods.md"
 
@@ -72,8 +72,9 @@ def render() -> str:
     lines = [
         "# Methods, objectives and options",
         "",
-        "Generated from the registry (`solvers/registry.py`, `solvers/options.py`) by",
-        "`scripts/methods_table.py`; the suite fails if this page and the registry differ.",
+        "Generated from the registry (`solvers/pipeline/registry.py`,",
+        "`solvers/pipeline/options.py`) by `scripts/methods_table.py`; the suite fails if this",
+        "page and the registry differ.",
         "`uavplan.solve` and `uavplan solve` accept exactly what these tables list: an option",
         "that does not apply to the chosen problem, method and objective is refused.",
         "",

@@ -1,41 +1,44 @@
 """How the problem is solved exactly: one pipeline (:func:`solve`) over one registry of methods.
 
-* The pipeline and the table: :mod:`.pipeline` (``solve``), :mod:`.registry` (problems,
-  methods, objectives, certifiers), :mod:`.options` (every option), :mod:`.certify` (two
-  exact methods that must agree), :mod:`.gate` (the checker every path passes),
-  :mod:`.status`, :mod:`.result` (its JSON document: :mod:`.result_json`), :mod:`.tolerance`
-  and :mod:`.front_order` (the one order on lengths, and the one definition of a front).
-* Problem 1: label-setting (:mod:`.label_setting`, :mod:`.label_layers`, :mod:`.dominance`,
-  :mod:`.known_paths`), the MILP (:mod:`.milp_run`, :mod:`.milp_drivers`, :mod:`.eq14`,
-  :mod:`.backends`, each solver call interruptible by :mod:`.interrupt`), :mod:`.model_export`
-  (the MILP as an MPS or LP file) and :mod:`.path_listing`.
-* Problem 2: :mod:`.turning_labels` and :mod:`.turning_milp` over :mod:`.turning_front`, with
-  :mod:`.cost_to_go`.
-* Problem 3: :mod:`.certain_front`, :mod:`.probability_front` over :mod:`.outcome_search`
-  and :mod:`.budget_listing`, with :mod:`.problem1_baseline`.
+One folder a concept; this top level keeps only what every method shares.
+
+* Shared by every method: :mod:`.status` (one enum of statuses), :mod:`.result` (the answer;
+  its JSON document: :mod:`.result_json`), :mod:`.gate` (the checker every returned path
+  passes), :mod:`.tolerance` and :mod:`.front_order` (the one order on lengths, and the one
+  definition of a front), :mod:`.heartbeat` (progress of long solves).
+* :mod:`.pipeline`: the table (registry, options, task, objectives) and :func:`solve`.
+* :mod:`.labels`: label-setting (Problem 1) and the backward bounds other routes reuse.
+* :mod:`.milp`: the MILP of Eq. 13, its drivers, its model files and :mod:`.milp.backends`.
+* :mod:`.turning`: Problem 2's two exact routes.
+* :mod:`.reliability`: Problem 3's exact searches.
+* :mod:`.certificates`: ``certify``, the certificate document and ``verify``.
+
+A new method is one module in its concept's folder with a runner ``run(instance, task)`` and one
+entry in :data:`~uavplan.solvers.pipeline.registry.METHODS`; a new backend is one file in
+:mod:`.milp.backends` and one entry in its ``BACKENDS`` (docs/architecture.md).
 """
 
-from .backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
-from .budget_listing import enumerate_budget
-from .certificate import CertificateError, read_certificate
-from .certify import CertificationError
-from .eq14 import eq14_weights, weighted_ranges
+from .certificates.certificate import CertificateError, read_certificate
+from .certificates.certify import CertificationError
+from .certificates.verify import Verdict, verify
 from .gate import CheckerRejected, certified_point
-from .label_setting import LabelFront, beam_paths, label_front
-from .milp_drivers import milp_front
-from .model_export import ModelFile, export_model
-from .outcome_search import branch_and_bound
-from .path_listing import enumerate_paths
-from .pipeline import solve
-from .registry import CERTIFIERS, METHODS, OBJECTIVES, PROBLEMS
+from .labels.path_listing import enumerate_paths
+from .labels.setting import LabelFront, beam_paths, label_front
+from .milp.backends import BACKENDS, Backend, MilpSolve, SolveRequest, make_backend
+from .milp.drivers import milp_front
+from .milp.eq14 import eq14_weights, weighted_ranges
+from .milp.export import ModelFile, export_model
+from .pipeline.registry import CERTIFIERS, METHODS, OBJECTIVES, PROBLEMS
+from .pipeline.solve import solve
+from .pipeline.task import Task, make_task
+from .reliability.budget_listing import enumerate_budget
+from .reliability.outcome_search import branch_and_bound
 from .result import FrontPoint, Result
 from .status import Status, Stop
-from .task import Task, make_task
 from .tolerance import same_length
-from .turning_front import TurningFront
-from .turning_labels import turning_front
-from .turning_milp import milp_turning_front
-from .verify import Verdict, verify
+from .turning.front import TurningFront
+from .turning.labels import turning_front
+from .turning.milp import milp_turning_front
 
 __all__ = [
     "CertificateError",

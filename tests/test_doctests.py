@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 # Modules by name: ``uavplan.compare`` the function hides ``uavplan.compare`` the module.
 ENTRY_POINTS = {
     "uavplan.model.io": ["load"],
-    "uavplan.solvers.pipeline": ["solve"],
+    "uavplan.solvers.pipeline.solve": ["solve"],
     "uavplan.model.checker": ["check"],
     "uavplan.compare": ["compare"],
     "uavplan.plotting.paths": ["trajectory", "error_profile", "turn_geometry"],

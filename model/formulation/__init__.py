@@ -5,7 +5,7 @@ Three formulations of the same problem share the arc columns and the flow rows: 
 (:mod:`.arc_flow`), a strengthened form that carries one residual error along the flown arcs;
 and ``arc-pair``, arc-flow with the bounds of the arc-pair relaxation (:mod:`.pair_bounds`).
 All are exact; :func:`build_milp` builds any of them as a :class:`~.data.MilpData`, and every
-backend in :mod:`uavplan.solvers.backends` solves the matrix it returns.
+backend in :mod:`uavplan.solvers.milp.backends` solves the matrix it returns.
 
 Sets and data
     :math:`V` vertical and :math:`H` horizontal correction points, start :math:`A`, end
@@ -49,7 +49,7 @@ Modelling choices
     is a relaxation in which every path the checker accepts lies strictly inside, whatever the
     solver's tolerances. Its solutions go through the checker; one the checker rejects lies
     within the margin of a limit, and the drivers cut it off with a no-good row and solve on
-    (:mod:`uavplan.solvers.milp_run`). Flow conservation also admits cycles detached from the
+    (:mod:`uavplan.solvers.milp.run`). Flow conservation also admits cycles detached from the
     path; they only add length, so no optimum of the length objective contains one, and the
     solvers read the path from A anyway.
 """

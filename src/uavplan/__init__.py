@@ -66,7 +66,7 @@ if TYPE_CHECKING:
         read_certificate,
         solve,
     )
-    from .solvers.verify import verify  # the function (as the package's verify is)
+    from .solvers.certificates.verify import verify  # the function (as the package's verify is)
     from .versions import installed_versions, show_versions
 
 _LAZY = {

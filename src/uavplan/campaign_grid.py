@@ -24,7 +24,7 @@ from .model import DATASET_PARAMETERS, InstanceError, ParameterError, Parameters
 from .model.files import read_input
 from .model.nesting import NestingError, parse_bounded
 from .model.quoting import cut
-from .solvers import registry
+from .solvers.pipeline import registry
 
 if sys.version_info >= (3, 11):
     import tomllib

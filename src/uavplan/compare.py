@@ -29,8 +29,14 @@ from .model import Instance, Turning
 from .model.option_error import OptionError
 from .model.quoting import quote
 from .solvers import CertificationError, FrontPoint, Result, eq14_weights, same_length, solve
-from .solvers.options import COMMAND_OPTIONS, GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
-from .solvers.registry import METHODS, options_of
+from .solvers.pipeline.options import (
+    COMMAND_OPTIONS,
+    GA_GENERATIONS,
+    GA_POPULATION,
+    GA_PREFERENCE,
+    OPTIONS,
+)
+from .solvers.pipeline.registry import METHODS, options_of
 from .solvers.tolerance import strictly_shorter
 
 if TYPE_CHECKING:

@@ -9,7 +9,8 @@
 - the error sawtooth of the selected path (vertical and horizontal error along the flown
   length) against the limits α1, α2, β1, β2 and θ, and its per-leg table
   (:meth:`CheckReport.table <uavplan.model.check_report.CheckReport.table>`);
-- the provenance, from the answer's certificate (:mod:`uavplan.solvers.certificate`): the
+- the provenance, from the answer's certificate (:mod:`uavplan.solvers.certificates.certificate`):
+the
   instance's name, SHA-256 and parameters, the versions, the method, the status and the times.
   The certificate itself is embedded, as JSON, in ``<script id="certificate">``.
 
@@ -38,9 +39,9 @@ from .model import Instance
 from .model.accepted_input import visible
 from .model.files import atomic_path, check_target
 from .solvers import Result
-from .solvers.certificate import certificate_of, instance_digest, now
-from .solvers.registry import CERTIFY, OBJECTIVES, find
-from .solvers.task import make_task
+from .solvers.certificates.certificate import certificate_of, instance_digest, now
+from .solvers.pipeline.registry import CERTIFY, OBJECTIVES, find
+from .solvers.pipeline.task import make_task
 
 SUFFIX = ".html"
 
@@ -141,8 +142,8 @@ def report_html(
     certificate
         The answer's certificate document (:func:`uavplan.read_certificate`, or the document
         ``uavplan.solve(..., certificate=...)`` wrote). Without it one is built from the
-        result alone (:func:`~uavplan.solvers.certificate.certificate_of`): its options are
-        then the method's defaults and its times the report's, and the page says so.
+        result alone (:func:`~uavplan.solvers.certificates.certificate.certificate_of`): its options
+        are then the method's defaults and its times the report's, and the page says so.
 
     Raises
     ------

@@ -27,7 +27,7 @@ from uavplan.model.accepted_input import (
 from uavplan.model.generator import generate
 from uavplan.model.own_format import own_text, parse_own
 from uavplan.model.zones import Box, Cylinder, Sphere, zone_from_dict, zone_to_dict
-from uavplan.solvers.backends.cpsat import ERROR_SCALE
+from uavplan.solvers.milp.backends.cpsat import ERROR_SCALE
 from uavplan.solvers.tolerance import ABSOLUTE
 
 from helpers import E, S, V, make_instance

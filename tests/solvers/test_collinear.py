@@ -10,10 +10,10 @@ import pytest
 
 from uavplan import solve
 from uavplan.model import Turning, default_reliability, write_instance
-from uavplan.solvers import known_paths
-from uavplan.solvers.certificate import read_certificate
+from uavplan.solvers.certificates.certificate import read_certificate
+from uavplan.solvers.certificates.verify import verify
+from uavplan.solvers.labels import known_paths
 from uavplan.solvers.tolerance import same_length
-from uavplan.solvers.verify import verify
 
 import oracle
 from collinear import collinear_instance

@@ -17,8 +17,8 @@ import pytest
 from uavplan.cli.failures import Interrupted, Signals
 from uavplan.model.formulation import build_milp
 from uavplan.solvers import interrupt
-from uavplan.solvers.backends import SolveRequest, highs, make_backend
-from uavplan.solvers.backends.highs import PHASES
+from uavplan.solvers.milp.backends import SolveRequest, highs, make_backend
+from uavplan.solvers.milp.backends.highs import PHASES
 
 from helpers import random_instance
 

@@ -320,7 +320,7 @@ def test_an_exported_model_honours_the_zones(tmp_path, formulation: str) -> None
     """The MILP written to a file for a zoned instance has a column for no leg that enters a
     zone, and solved from the file gives label-setting's shortest path, which the checker
     accepts."""
-    from uavplan.solvers.model_export import export_model
+    from uavplan.solvers.milp.export import export_model
 
     from milp_checks import X_NAME, path_from_columns, solve_model_file
 

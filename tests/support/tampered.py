@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from uavplan.model import Instance, check
-from uavplan.solvers.certificate import SCHEMA_PATH
+from uavplan.solvers.certificates.certificate import SCHEMA_PATH
 
 BOGUS = "bogus"
 """The value no enum lists."""

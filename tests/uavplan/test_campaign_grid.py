@@ -11,7 +11,7 @@ from uavplan.campaign_grid import (
     read_grid,
 )
 from uavplan.model import DATASET_PARAMETERS, generate, write_instance
-from uavplan.solvers import registry
+from uavplan.solvers.pipeline import registry
 
 from grids import write_grid
 

@@ -19,7 +19,7 @@ from uavplan.library.fronts import (
     table_text,
 )
 from uavplan.solvers import CertificationError
-from uavplan.solvers.certificate import instance_digest
+from uavplan.solvers.certificates.certificate import instance_digest
 from uavplan.solvers.front_order import is_front
 
 SMALL = [

@@ -20,7 +20,7 @@ from uavplan.model.files import OutputError
 from uavplan.plotting import interactive
 from uavplan.plotting.interactive import PATH_META
 from uavplan.plotting.zones import zone_label
-from uavplan.solvers.certificate import instance_digest
+from uavplan.solvers.certificates.certificate import instance_digest
 
 ROOT = Path(__file__).resolve().parents[2]
 SCREENSHOTS = ROOT / "build" / "screenshots"

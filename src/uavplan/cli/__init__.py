@@ -5,7 +5,8 @@ library, verify, report.
 ``--heading-at-a`` and ``--turn-model`` say how (see :mod:`uavplan.model.turning`).
 ``--problem 3`` (solve, check) makes corrections at unreliable points fail with probability
 1 - ``--success``, leaving min(error, ``--cap``) (see :mod:`uavplan.model.reliability`).
-``solve``'s choices and usage errors come from the registry (:mod:`uavplan.solvers.registry`).
+``solve``'s choices and usage errors come from the registry
+(:mod:`uavplan.solvers.pipeline.registry`).
 
 Exit codes (:mod:`uavplan.cli.failures`): 0 success (``check``: feasible); 1 no path
 (``solve``: infeasible, none found within the time limit, or none found by a heuristic) or an

@@ -1,7 +1,7 @@
 """``uavplan export-model``: the MILP the package solves, as an MPS or LP file.
 
 The file is written by HiGHS's own writer from the model a MILP solve builds
-(:func:`uavplan.solvers.model_export.export_model`); its columns and rows are named after the
+(:func:`uavplan.solvers.milp.export.export_model`); its columns and rows are named after the
 points and legs they stand for (:mod:`uavplan.model.formulation.names`).
 """
 
@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 
 from ..model.option_error import OptionError
-from ..solvers.model_export import MODEL_SUFFIXES, export_model
+from ..solvers.milp.export import MODEL_SUFFIXES, export_model
 from .usage import as_usage, instance_of, reliability_of, writable
 
 

@@ -42,7 +42,7 @@ from ..model.files import OutputError
 from ..model.option_error import OptionError
 from ..model.quoting import cut
 from ..solvers import CertificationError, CheckerRejected
-from ..solvers.certificate import CertificateError
+from ..solvers.certificates.certificate import CertificateError
 from .usage import UsageError
 
 DEBUG_ENV = "UAVPLAN_DEBUG"

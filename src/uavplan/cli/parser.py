@@ -1,8 +1,9 @@
 """The argument parser of ``uavplan``, its solve options drawn from the registry.
 
 ``solve``'s choices (problems, methods, objectives, backends, formulations, starts, warm
-modes) and the help of every option come from :mod:`uavplan.solvers.registry` and
-:mod:`uavplan.solvers.options`, so the command line cannot drift from what the package solves.
+modes) and the help of every option come from :mod:`uavplan.solvers.pipeline.registry` and
+:mod:`uavplan.solvers.pipeline.options`, so the command line cannot drift from what the package
+solves.
 """
 
 from __future__ import annotations
@@ -19,9 +20,9 @@ from ..model.formulation.names import COLUMN_STEMS, ROW_STEMS
 from ..model.generator import CONTEST_DENSITY, CONTEST_UNRELIABLE_SHARE
 from ..model.io import REQUIRED_PARAMETERS
 from ..model.parameters import parameter_issue
-from ..solvers import registry
-from ..solvers.model_export import EXPORT_OBJECTIVES, EXPORT_PROBLEMS
-from ..solvers.options import (
+from ..solvers.milp.export import EXPORT_OBJECTIVES, EXPORT_PROBLEMS
+from ..solvers.pipeline import registry
+from ..solvers.pipeline.options import (
     COMMAND_OPTIONS,
     GA_GENERATIONS,
     GA_POPULATION,
@@ -128,7 +129,7 @@ NUMBERS: dict[str, Option] = {
     **OPTIONS,
 }
 """The accepted values of every numeric flag, by its ``dest``: the options of
-:func:`uavplan.solve`, the commands' own (:data:`~uavplan.solvers.options.COMMAND_OPTIONS`)
+:func:`uavplan.solve`, the commands' own (:data:`~uavplan.solvers.pipeline.options.COMMAND_OPTIONS`)
 and the instance parameters. :func:`build_parser` gives each numeric flag its entry."""
 
 

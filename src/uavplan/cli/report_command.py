@@ -2,8 +2,8 @@
 
 The solve is :func:`uavplan.solve` with ``solve``'s own options (the same flags, validated by
 the same registry); the page is :func:`uavplan.html_report.report`'s, its provenance the
-certificate of that solve (:func:`~uavplan.solvers.certificate.certificate_of`, with the solve's
-task and times). The output is checked before the solve and written whole or not at all.
+certificate of that solve (:func:`~uavplan.solvers.certificates.certificate.certificate_of`, with
+the solve's task and times). The output is checked before the solve and written whole or not at all.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ import argparse
 from ..html_report import SUFFIX, report
 from ..model.option_error import OptionError
 from ..solvers import solve
-from ..solvers.certificate import certificate_of, now
-from ..solvers.task import make_task
+from ..solvers.certificates.certificate import certificate_of, now
+from ..solvers.pipeline.task import make_task
 from .solve_command import flag_options
 from .usage import DASH, as_usage, instance_of, progress_printer, writable
 

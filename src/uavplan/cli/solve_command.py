@@ -15,9 +15,9 @@ from ..heuristics import Generation
 from ..model import Instance
 from ..model.option_error import OptionError
 from ..solvers import Result, Status, solve
-from ..solvers.options import OPTIONS
-from ..solvers.registry import CERTIFY, find, options_of
-from ..solvers.task import make_task
+from ..solvers.pipeline.options import OPTIONS
+from ..solvers.pipeline.registry import CERTIFY, find, options_of
+from ..solvers.pipeline.task import make_task
 from .failures import NOT_PROVED
 from .usage import (
     as_json,

@@ -20,7 +20,7 @@ from ..model.option_error import OptionError
 from ..model.own_format import own_text
 from ..model.quoting import quote
 from ..model.strict_json import dumps as strict_dumps
-from ..solvers.options import OPTIONS
+from ..solvers.pipeline.options import OPTIONS
 
 TURNING_FLAGS = ("--radius", "--heading-at-a", "--turn-model")
 """The flags that build Problem 2's ``turning``."""

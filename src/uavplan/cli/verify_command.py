@@ -1,12 +1,12 @@
 """``uavplan verify``: re-check a certificate with the independent checker
-(:func:`uavplan.solvers.verify.verify`)."""
+(:func:`uavplan.solvers.certificates.verify.verify`)."""
 
 from __future__ import annotations
 
 import argparse
 
-from ..solvers.certificate import read_certificate
-from ..solvers.verify import verify
+from ..solvers.certificates.certificate import read_certificate
+from ..solvers.certificates.verify import verify
 from .usage import UsageError, as_json
 
 

@@ -16,8 +16,8 @@ For every instance the table holds three fronts, each proved by exact methods:
 
 The table has one row per front point: ``instance, sha256, problem, point, corrections,
 length, proved_by, version, path``. ``sha256`` is the instance's digest
-(:func:`uavplan.solvers.certificate.instance_digest`: points, parameters and zones), so that
-a changed generator is seen before any front is compared; ``proved_by`` the exact methods
+(:func:`uavplan.solvers.certificates.certificate.instance_digest`: points, parameters and zones), so
+that a changed generator is seen before any front is compared; ``proved_by`` the exact methods
 joined by ``+``; ``version`` the package version that proved the row; ``path`` the point
 numbers joined by ``-``. Lengths are written by ``repr`` (every double to its last bit). A
 front proved empty (no path at all) is one row with ``point``, ``corrections``, ``length``
@@ -37,7 +37,7 @@ from .. import __version__
 from ..model import Instance
 from ..model.quoting import quote
 from ..solvers import CertificationError, Status, solve
-from ..solvers.certificate import instance_digest
+from ..solvers.certificates.certificate import instance_digest
 from ..solvers.front_order import same_front
 from .catalogue import Definition, LibraryError, definition, definitions
 

@@ -50,8 +50,8 @@ from ..model.quoting import quote
 from ..model.strict_json import loads as strict_loads
 from ..model.turning import default_turning
 from ..solvers import CertificationError, same_length
-from ..solvers.options import COMMAND_OPTIONS, OPTIONS
-from ..solvers.registry import options_of
+from ..solvers.pipeline.options import COMMAND_OPTIONS, OPTIONS
+from ..solvers.pipeline.registry import options_of
 from ..solvers.tolerance import strictly_shorter
 from .catalogue import LibraryError, definition, definitions
 from .fronts import StoredFront, front

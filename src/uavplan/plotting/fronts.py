@@ -42,7 +42,7 @@ def pareto_front(
         are drawn as markers (heuristic runs, another problem's front).
     supported
         Optional, one flag per point of the first entry: whether some weighted sum (Eq. 14)
-        reaches it (:func:`uavplan.solvers.eq14.weighted_ranges`). Supported points are joined
+        reaches it (:func:`uavplan.solvers.milp.eq14.weighted_ranges`). Supported points are joined
         by the lower convex hull; unsupported ones are drawn hollow.
     title
         Axes title.

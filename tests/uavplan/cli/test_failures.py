@@ -147,7 +147,7 @@ def test_a_signal_inside_highs_stops_it_and_ends_the_command(monkeypatch, capsys
     """Through main: a SIGTERM that arrives while HiGHS works in C code raises at once (exit
     143, one line) and asks HiGHS to stop; HiGHS then ends at its next MIP check."""
     from uavplan.solvers import interrupt as solver_interrupt
-    from uavplan.solvers.backends import highs
+    from uavplan.solvers.milp.backends import highs
 
     backends, init = [], highs.HighsBackend.__init__
     signal_from_highs = SignalFromHighs(signal.SIGTERM)

@@ -8,7 +8,7 @@ import pytest
 
 from uavplan import library
 from uavplan.model import load
-from uavplan.solvers.certificate import instance_digest
+from uavplan.solvers.certificates.certificate import instance_digest
 
 SMALL = "p1-0050km-d061-v50-u25-z003-s1"
 D100 = "p1-0100km-d061-v50-u25-z000-s1"

@@ -9,7 +9,7 @@ import pytest
 from commands import COMMANDS
 
 from uavplan.cli.parser import flag_name
-from uavplan.solvers.options import COMMAND_OPTIONS, OPTIONS, Interval
+from uavplan.solvers.pipeline.options import COMMAND_OPTIONS, OPTIONS, Interval
 
 NUMERIC = [
     (words, action)

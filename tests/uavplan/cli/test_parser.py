@@ -11,8 +11,8 @@ from uavplan.cli.parser import build_parser
 from uavplan.cli.usage import UsageError
 from uavplan.model import DATASET_PARAMETERS, TURN_MODELS
 from uavplan.model.io import REQUIRED_PARAMETERS
-from uavplan.solvers import registry
-from uavplan.solvers.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
+from uavplan.solvers.pipeline import registry
+from uavplan.solvers.pipeline.options import GA_GENERATIONS, GA_POPULATION, GA_PREFERENCE, OPTIONS
 
 FLAGGED = [name for name, o in OPTIONS.items() if o.flag is not None]
 """The solve options the command line sets by a flag of their own."""

@@ -6,7 +6,7 @@ from fractions import Fraction
 
 import pytest
 
-from uavplan.solvers import turning_milp
+from uavplan.solvers.turning import milp as turning_milp
 
 D1_SHORTEST = "0,503,294,91,607,540,250,340,277,612"
 D2_SHORTEST = "0,163,114,8,309,305,123,45,160,92,93,61,292,326"

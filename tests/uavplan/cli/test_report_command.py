@@ -6,8 +6,8 @@ import pytest
 
 import uavplan
 from uavplan.cli.parser import build_parser
-from uavplan.solvers.certificate import instance_digest
-from uavplan.solvers.options import OPTIONS
+from uavplan.solvers.certificates.certificate import instance_digest
+from uavplan.solvers.pipeline.options import OPTIONS
 
 FLAGGED = [o.flag for o in OPTIONS.values() if o.flag is not None]
 

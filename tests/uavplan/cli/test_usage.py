@@ -25,8 +25,8 @@ from uavplan.model import Parameters, Reliability, Turning, load
 from uavplan.model.files import OutputError
 from uavplan.model.option_error import OptionError
 from uavplan.model.own_format import own_text
-from uavplan.solvers.options import OPTIONS
-from uavplan.solvers.task import make_task
+from uavplan.solvers.pipeline.options import OPTIONS
+from uavplan.solvers.pipeline.task import make_task
 
 from helpers import FIXTURES, E, S, V, make_instance
 
