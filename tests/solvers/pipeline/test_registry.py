@@ -3,8 +3,9 @@
 import importlib
 import inspect
 
-from uavplan.solvers import pipeline, registry
+from uavplan.solvers.pipeline import registry
 from uavplan.solvers.pipeline.options import OPTIONS
+from uavplan.solvers.pipeline.solve import solve as pipeline_solve
 
 
 def test_certify_takes_both_methods_options_with_the_values_both_accept():
@@ -36,7 +37,7 @@ def test_every_runner_exists():
 def test_solve_takes_exactly_the_registered_options():
     """uavplan.solve's keywords are the options table plus instance, method, objective and
     problem: a new option cannot be forgotten in one of them."""
-    names = set(inspect.signature(pipeline.solve).parameters)
+    names = set(inspect.signature(pipeline_solve).parameters)
     outputs = {"certificate", "source"}  # what is written after the solve, not how it solves
     assert names == set(OPTIONS) | {"instance", "method", "objective", "problem"} | outputs
 
