@@ -17,6 +17,11 @@ work limit      ``FEASIBLE``          ``NOT_FOUND``
 A front point is ``OPTIMAL`` when its method proved it, and ``FEASIBLE`` otherwise, whatever
 the problem and the method (:func:`point_status`). A heuristic's answer is ``FEASIBLE`` (or
 ``NOT_FOUND``): it proves nothing.
+
+``INTERRUPTED`` is the status of a front that SIGINT or SIGTERM cut short: the points proved
+before the signal, each optimal at its number of corrections, the front itself unfinished. No
+method returns it; the command line gives it to what a sweep reported
+(:class:`~uavplan.solvers.step.Step`) when the signal came.
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ class Status(str, Enum):
     TIME_LIMIT = "time_limit"
     INFEASIBLE = "infeasible"
     NOT_FOUND = "not_found"
+    INTERRUPTED = "interrupted"
 
 
 class Stop(Enum):

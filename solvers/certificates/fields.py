@@ -54,7 +54,7 @@ from ..pipeline.registry import (
 )
 from ..status import Status, point_status
 
-NOT_RECORDED = ("progress", "on_generation")
+NOT_RECORDED = ("progress", "on_step", "on_generation")
 """Options that are callables: how a run reports, not what it solves."""
 
 SETTINGS = ("turning", "reliability")

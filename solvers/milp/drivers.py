@@ -28,6 +28,13 @@ Each solve is one :meth:`~uavplan.solvers.milp.run.MilpRun.minimise` of a run th
 incumbents (warm starts, bounds) and has the checker confirm every solution. Every returned
 path goes through :func:`~uavplan.solvers.gate.certified_point`; a point the time limit left
 unproved has status ``feasible``.
+
+Progress
+    ``pareto`` calls ``on_step`` with a :class:`~uavplan.solvers.step.Step` as each budget's
+    solve starts, as the solver reports a new incumbent or bound and at each heartbeat, and as
+    the solve ends, with the points proved so far. The sweep visits at most the budgets from
+    its first to the number of correction points, and once the shortest path is known, to
+    that path's corrections (the sweep reaches its length there at the latest).
 """
 
 from __future__ import annotations
@@ -42,6 +49,7 @@ from ..gate import certified_point
 from ..pipeline.task import Task
 from ..result import FrontPoint, Result
 from ..status import Status, point_status
+from ..step import OnStep, Step
 from ..tolerance import same_length, strictly_shorter
 from .eq14 import eq14_weights
 from .run import CORRECTIONS, LENGTH, MilpRun
@@ -54,9 +62,50 @@ than at the sweep's first stall (module docstring); a benchmark may set it to co
 class _Drive:
     """A run and what every driver needs to report on it."""
 
-    def __init__(self, instance: Instance, run: MilpRun, objective: str, began: float) -> None:
+    def __init__(
+        self,
+        instance: Instance,
+        run: MilpRun,
+        objective: str,
+        began: float,
+        on_step: OnStep | None = None,
+    ) -> None:
         self.instance, self.run, self.objective, self.began = instance, run, objective, began
         self.chain = float(instance.arcs.distance_to_end[instance.start])
+        self.on_step = on_step
+        self.points: list[FrontPoint] = []
+        """The sweep's front so far (``pareto``)."""
+        self.first: int | None = None
+        self.budget = 0
+        self.last = max(instance.n - 2, 0)
+        """The last budget the sweep may visit (module docstring)."""
+
+    def start_budget(self, k: int) -> None:
+        """Report the sweep's solve at ``k`` corrections as started, and watch it."""
+        if self.on_step is None:
+            return
+        if self.first is None:
+            self.first = k
+        self.budget = k
+        self.run.watch = lambda incumbent, bound: self._emit(incumbent, bound, False, False)
+        self._emit(*self.run.live, ended=False, exact=False)
+
+    def end_budget(self, incumbent: float, bound: float) -> None:
+        """Report the sweep's solve at the budget in hand as ended."""
+        if self.on_step is None or self.first is None:
+            return
+        self.run.watch = None
+        self._emit(incumbent, bound, ended=True, exact=False)
+
+    def _emit(self, incumbent: float, bound: float, ended: bool, exact: bool) -> None:
+        assert self.on_step is not None and self.first is not None
+        index = self.budget - self.first + 1
+        total = index if exact else max(self.last - self.first + 1, index)
+        elapsed = time.perf_counter() - self.began
+        self.on_step(
+            Step("milp", index, total, exact, self.budget, incumbent, bound, elapsed,
+                 tuple(self.points), ended)
+        )  # fmt: skip
 
     def point(self, p: CheckReport, proved: bool, bound: float) -> FrontPoint:
         status = point_status(proved)
@@ -64,6 +113,12 @@ class _Drive:
 
     def done(self, points: list[FrontPoint], status: Status, reason: str | None = None) -> Result:
         run = self.run
+        if self.on_step is not None and self.first is not None:
+            self.run.watch = None
+            self.points = list(points)
+            last = points[-1] if points else None
+            length = math.inf if last is None else last.length
+            self._emit(length, -math.inf if last is None else last.bound, True, True)
         stats = {
             "backend": run.backend_name,
             "formulation": run.formulation,
@@ -108,6 +163,7 @@ def milp_front(
     progress: Callable[[str], None] | None = None,
     incumbents: Sequence[Sequence[int]] = (),
     failure_cap: float | None = None,
+    on_step: OnStep | None = None,
 ) -> Result:
     """Solve Problem 1 by MILP and return the front (see the module docstring).
 
@@ -115,15 +171,16 @@ def milp_front(
     (with ``preference`` α in (0, 1)); ``incumbents`` are feasible paths (point numbers) known
     in advance, used like ``start``'s. With ``failure_cap`` the front is that of Problem 3's
     probability-1 paths (the all-fail flight; see :class:`~uavplan.solvers.milp.run.MilpRun`).
+    ``on_step`` receives the ``pareto`` sweep's steps (module docstring).
     """
     began = time.perf_counter()
     deadline = math.inf if time_limit is None else began + time_limit
     say = progress or (lambda _msg: None)
     run = MilpRun(
         instance, backend, formulation, start, warm, deadline, say, progress, incumbents,
-        failure_cap,
+        failure_cap, live=on_step is not None,
     )  # fmt: skip
-    drive = _Drive(instance, run, objective, began)
+    drive = _Drive(instance, run, objective, began, on_step if objective == "pareto" else None)
     if objective == "weighted":
         assert preference is not None
         return _weighted(drive, preference)
@@ -244,13 +301,14 @@ def _sweep(drive: _Drive) -> Result:
     if k is None:
         k = _model_fewest(run)
         assert k is not None
-    points: list[FrontPoint] = []
+    points = drive.points
     shortest: float | None = None
     while True:
+        drive.start_budget(k)
         p, bound, status = run.minimise("length", LENGTH, max_corrections=k)
         if probing and status is Status.INFEASIBLE:
             # no path meets the bound: the fewest-corrections solve finds where to start
-            probing = False
+            probing, drive.first, run.watch = False, None, None
             first, _, status = run.minimise("corrections", CORRECTIONS)
             if status is Status.INFEASIBLE:
                 return drive.infeasible()
@@ -270,6 +328,7 @@ def _sweep(drive: _Drive) -> Result:
         ended, better = _step(drive, points, p, bound, status, k)
         if ended is not None:
             return ended
+        drive.end_budget(points[-1].length, points[-1].bound)
         if shortest is None and not better:
             # a stall: does any path, with any number of corrections, beat the last point?
             s, _, status = run.minimise("length", LENGTH)
@@ -281,6 +340,8 @@ def _sweep(drive: _Drive) -> Result:
                     "the points found are proved",
                 )
             shortest = s.length
+            drive.last = max(s.corrections, k)
+            drive.end_budget(points[-1].length, points[-1].bound)
         if shortest is not None and same_length(points[-1].length, shortest):
             return drive.done(points, Status.OPTIMAL)
         k += 1
@@ -318,14 +379,17 @@ def _step(
 
 
 def _pareto(drive: _Drive, k_min: int, shortest: CheckReport) -> Result:
-    points: list[FrontPoint] = []
+    points = drive.points
     k = k_min
+    drive.last = max(shortest.corrections, k_min)
     while True:
+        drive.start_budget(k)
         p, bound, status = drive.run.minimise("length", LENGTH, max_corrections=k)
         assert p is not None
         ended, _ = _step(drive, points, p, bound, status, k)
         if ended is not None:
             return ended
+        drive.end_budget(points[-1].length, points[-1].bound)
         if same_length(p.length, shortest.length):
             return drive.done(points, Status.OPTIMAL)
         k += 1
@@ -344,4 +408,5 @@ def run(instance: Instance, task: Task) -> Result:
         time_limit=task.time_limit,
         progress=task["progress"],
         incumbents=task["incumbents"],
+        on_step=task["on_step"],
     )

@@ -112,13 +112,23 @@ class MilpRun:
         (:class:`~uavplan.solvers.heartbeat.Heartbeat`).
     solver_log
         Receives the solver's own progress lines (``None``: the solver stays silent, and runs
-        without callbacks).
+        without callbacks unless ``live``).
     incumbents
         Further feasible paths (point numbers, A to B) known in advance.
     failure_cap
         Solve Problem 3's all-fail flight instead (big-m; no label start, no MIP start):
         every path kept must be certain to arrive
         (:func:`~uavplan.solvers.gate.certain_report`).
+    live
+        Whether someone watches the solves (:attr:`watch`): the solver then runs with its
+        callbacks even without ``solver_log``.
+
+    Attributes
+    ----------
+    watch
+        Called with the incumbent's value and the proved bound of the solve in hand as they
+        change (where the backend reports them) and at each heartbeat; ``None``: nobody
+        watches.
     """
 
     def __init__(
@@ -133,8 +143,12 @@ class MilpRun:
         solver_log: Callable[[str], None] | None = None,
         incumbents: Sequence[Sequence[int]] = (),
         failure_cap: float | None = None,
+        live: bool = False,
     ) -> None:
         self.heartbeat = Heartbeat(say)
+        self.watch: Callable[[float, float], None] | None = None
+        self.live = (math.inf, -math.inf)
+        """The incumbent's value and the bound of the solve in hand, as last reported."""
         self.instance, self.warm, self.deadline = instance, warm, deadline
         self.say = self.heartbeat.say
         self.backend_name, self.formulation, self.start = backend, formulation, start
@@ -142,7 +156,10 @@ class MilpRun:
         began = time.perf_counter()
         self.data = build_milp(instance, formulation, failure_cap)
         log = None if solver_log is None else self.heartbeat.relay(solver_log)
+        if log is None and live:
+            log = _silent
         self.backend = make_backend(backend, instance, self.data, log)
+        self.backend.on_bounds = self._bounds
         self.bounds = self.data.arc_bounds(instance)
         self.build_seconds = time.perf_counter() - began
         self.known: list[CheckReport] = []
@@ -276,10 +293,31 @@ class MilpRun:
         rows, cols = self.data.shape
         arcs = "" if fixed is None else f", {int(fixed.sum())} arcs fixed to 0"
         self.say(f"{head}: started, {cols} columns, {rows} rows{arcs}")
-        with self.heartbeat.beating(lambda seconds: f"{head}: still solving, {seconds:.0f} s"):
+        self.live = (math.inf if inc is None else value_of(weights, inc), -math.inf)
+        with self.heartbeat.beating(lambda seconds: self._beat(head, seconds)):
             s = self.solve(request)
         self._log(what, max_corrections, max_length, inc, fixed, s)
         return self._outcome(s, weights, inc, cutoff, max_corrections, max_length)
+
+    def _bounds(self, incumbent: float, bound: float) -> None:
+        """A backend's report during a solve: the best value known (the run's incumbent's, if
+        better: a cutoff hides it from the solver) and the solver's bound."""
+        known, _ = self.live
+        self.live = (min(known, incumbent), bound)
+        if self.watch is not None:
+            self.watch(*self.live)
+
+    def _beat(self, head: str, seconds: float) -> str:
+        """The heartbeat's line: how long the solve has run, and its numbers if known."""
+        if self.watch is not None:
+            self.watch(*self.live)
+        incumbent, bound = self.live
+        numbers = "".join(
+            f", {name} {value:.6g}"
+            for name, value in (("incumbent", incumbent), ("bound", bound))
+            if math.isfinite(value)
+        )
+        return f"{head}: still solving, {seconds:.0f} s{numbers}"
 
     def _head(self, what: str, max_corrections: float) -> str:
         """The start of each progress line of a solve: backend, formulation, objective."""
@@ -356,6 +394,10 @@ class MilpRun:
         else:
             outcome = f"{s.status.value}, {s.objective:.6g} (bound {s.bound:.6g})"
         self.say(f"{self._head(what, max_corrections)}: {outcome} in {s.runtime:.1f} s")
+
+
+def _silent(_line: str) -> None:
+    pass
 
 
 def _value_text(what: str, p: CheckReport) -> str:

@@ -220,6 +220,8 @@ OPTIONS: dict[str, Option] = {
         Option("time_limit", "wall-clock seconds for the whole call", _positive_seconds,
                flag="--time-limit"),
         Option("progress", "called with one-line progress messages", _callable),
+        Option("on_step", "called with each step of an ε-constraint sweep (k of n, incumbent, "
+               "bound, gap, the points proved so far)", _callable),
         Option("backend", "MILP solver", choices=BACKEND_NAMES, default="highs",
                flag="--backend"),
         Option("formulation", "MILP formulation: big-m (the paper's), arc-flow "

@@ -27,7 +27,7 @@ PROBLEMS = (1, 2, 3)
 """Problem 1: straight legs; 2: a minimum turning radius; 3: unreliable corrections."""
 
 
-COMMON = ("time_limit", "progress")
+COMMON = ("time_limit", "progress", "on_step")
 """Options every method takes."""
 
 

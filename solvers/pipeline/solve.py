@@ -38,6 +38,7 @@ from ..certificates.certificate import certificate_of, now, write_certificate
 from ..certificates.certify import certify
 from ..result import Result
 from ..status import Status
+from ..step import OnStep
 from ..turning.zones import relaxation_of
 from .options import HEURISTIC_STARTS, OPTIONS
 from .registry import CERTIFY, find
@@ -51,6 +52,7 @@ def solve(
     time_limit: float | None = None,
     progress: Callable[[str], None] | None = None,
     *,
+    on_step: OnStep | None = None,
     problem: int = 1,
     backend: str | None = None,
     formulation: str | None = None,

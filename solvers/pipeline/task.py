@@ -131,6 +131,7 @@ def make_task(
     if "preference" in takes and "preference" not in given and method in GA_METHODS:
         options["preference"] = GA_PREFERENCE
     options["progress"] = given.get("progress")
+    options["on_step"] = given.get("on_step")
     return Task(problem, method, objective or "", options, given.get("time_limit"))
 
 

@@ -35,5 +35,6 @@ def test_statuses_are_their_json_strings():
         "time_limit",
         "infeasible",
         "not_found",
+        "interrupted",
     ]
     assert Status.OPTIMAL == "optimal"

@@ -36,6 +36,9 @@ from ...status import Status
 Progress = Callable[[str], None]
 """Receives one-line progress messages from a solver's log or callback."""
 
+Bounds = Callable[[float, float], None]
+"""Receives the incumbent's objective value and the dual bound as a solver reports them."""
+
 
 @dataclass(frozen=True)
 class SolveRequest:
@@ -126,6 +129,9 @@ class Backend(ABC):
         self.instance = instance
         self.data = data
         self.progress = progress
+        self.on_bounds: Bounds | None = None
+        """Receives the incumbent and the bound during a solve, where the solver reports
+        them (HiGHS's callbacks, which run only when ``progress`` is given)."""
 
     @abstractmethod
     def solve(self, request: SolveRequest) -> MilpSolve:
@@ -149,6 +155,11 @@ class Backend(ABC):
         """Forward a progress line, if anyone listens."""
         if self.progress is not None:
             self.progress(message)
+
+    def report(self, incumbent: float, bound: float) -> None:
+        """Forward the incumbent's value and the dual bound, if anyone listens."""
+        if self.on_bounds is not None:
+            self.on_bounds(incumbent, bound)
 
 
 def relative_gap(objective: float, bound: float) -> float:

@@ -27,7 +27,8 @@ LP solver
 
 Progress
     ``cbMipImprovingSolution`` and ``cbMipLogging`` forward one line per new incumbent and per
-    HiGHS log line (about every 5 s) to the progress callable.
+    HiGHS log line (about every 5 s) to the progress callable, and the incumbent's value and
+    the dual bound to :attr:`~uavplan.solvers.milp.backends.base.Backend.on_bounds`.
 
 Interrupts
     ``Highs.run`` goes through :func:`~uavplan.solvers.interrupt.run_stoppable`, so SIGINT or
@@ -180,6 +181,7 @@ class HighsBackend(Backend):
         if self.stop_flag.raised:  # interrupted: the command's last line has been printed
             return
         out = event.data_out
+        self.report(float(out.objective_function_value), float(out.mip_dual_bound))
         self.say(
             f"HiGHS {out.running_time:7.1f} s  incumbent {out.objective_function_value:.6g}  "
             f"bound {out.mip_dual_bound:.6g}  nodes {out.mip_node_count}"

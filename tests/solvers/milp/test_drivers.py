@@ -113,3 +113,53 @@ def test_stats_say_how_it_was_solved(dataset2):
         s["status"] in ("optimal", "infeasible") for s in stats["solves"]
     )
     assert stats["cuts"] == 0
+
+
+def _shortest_within(front, budget):
+    """The shortest length of a front with at most ``budget`` corrections."""
+    return min(p.length for p in front if p.corrections <= budget)
+
+
+@pytest.mark.parametrize(
+    ("seed", "formulation", "shortest_first"),
+    [(2, "arc-pair", False), (5, "arc-pair", False), (5, "big-m", False), (5, "arc-pair", True)],
+)
+def test_the_sweep_reports_each_step_k_of_n(seed, formulation, shortest_first, monkeypatch):
+    """Each budget of the ε-constraint sweep is reported as it starts and as it ends: k counts
+    from 1 with the budget, n never falls below the steps the sweep takes (an upper bound
+    until the last event, exact there), the ended step's incumbent is the shortest length
+    within its budget (label-setting's), its bound at most that, and the points proved so far
+    are the front's first ones."""
+    from uavplan.solvers.milp import drivers
+
+    monkeypatch.setattr(drivers, "SHORTEST_FIRST", shortest_first)
+    inst = random_instance(seed, n=40, size=40_000.0)
+    steps = []
+    result = solve(inst, method="milp", formulation=formulation, on_step=steps.append)
+    label = solve(inst, method="label").front
+    assert result.status is Status.OPTIMAL and len(result.front) == 2
+    final = steps[-1]
+    assert final.exact and final.ended and final.total == final.index
+    assert [p.path for p in final.points] == [p.path for p in result.front]
+    first = steps[0].budget
+    ended = [s for s in steps if s.ended and not s.exact]
+    # a step may be reported ended twice: again when the shortest length tightens n
+    assert sorted({s.index for s in ended}) == list(range(1, final.index + 1))
+    assert [s.index for s in ended] == sorted(s.index for s in ended)
+    for s in steps:
+        assert s.budget == first + s.index - 1 and final.index <= s.total
+        assert s.index == final.index or not s.exact
+        assert s.points == final.points[: len(s.points)]
+    for s in ended:
+        assert_allclose(s.incumbent, _shortest_within(label, s.budget), rtol=1e-9)
+        assert s.bound <= s.incumbent and s.gap <= 1e-9
+        assert len(s.points) == sum(p.corrections <= s.budget for p in label)
+    started = [s.index for s in steps if not s.ended]
+    assert started[0] == 1 and set(started) == {s.index for s in ended}
+
+
+def test_only_the_pareto_sweep_reports_steps(dataset2):
+    """A lexicographic objective is one or two solves, not a sweep: no step is reported."""
+    steps = []
+    solve(dataset2, method="milp", objective="min-corrections", on_step=steps.append)
+    assert steps == []

@@ -10,6 +10,7 @@ from uavplan.solvers.pipeline.options import OPTIONS
 GOOD = {
     "time_limit": 0.5,
     "progress": print,
+    "on_step": print,
     "backend": "ortools-scip",
     "formulation": "big-m",
     "start": "ga",
@@ -56,6 +57,7 @@ BAD = [
     ("weights", (1.0, math.inf, 1.0), "three numbers >= 0"),
     ("max_labels", 0, "an integer >= 1"),
     ("progress", 3, "a function"),
+    ("on_step", "steps", "a function"),
 ]
 
 
