@@ -73,10 +73,16 @@ SIGNALS = (signal.SIGINT, signal.SIGTERM)
 
 
 class Interrupted(BaseException):
-    """SIGINT or SIGTERM, raised where the program was, so that cleanups run."""
+    """SIGINT or SIGTERM, raised where the program was, so that cleanups run.
+
+    A command that has something whole to show for the work done (``solve``: the front
+    points proved so far) puts it in :attr:`output`; :func:`uavplan.cli.program.run` prints
+    it on standard output, with the signals held, before the command's last line.
+    """
 
     def __init__(self, signum: int) -> None:
         self.signum = signum
+        self.output: str | None = None
         super().__init__(signal.Signals(signum).name)
 
 

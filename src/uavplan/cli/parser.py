@@ -297,7 +297,17 @@ def _add_solve(sub: argparse._SubParsersAction) -> None:
         help="write a figure of the front's paths: 3-D trajectory and error profiles",
     )
     _writes(plot)
-    s.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    s.add_argument(
+        "--quiet", action="store_true", help="no progress lines and no progress bar on stderr"
+    )
+    s.add_argument(
+        "--progress",
+        action="store_true",
+        help="draw the ε-constraint sweep's progress bar (step k of n, incumbent, bound, gap, "
+        "elapsed) even when stderr is not a terminal (default: on a terminal only). Ctrl-C "
+        "or SIGTERM during a front solve prints the points proved so far with status "
+        "interrupted (text or --json), then exits 130 or 143",
+    )
     cert = s.add_argument_group("certificates")
     certificate = cert.add_argument(
         "--certificate",
@@ -342,7 +352,10 @@ def _add_compare(sub: argparse._SubParsersAction) -> None:
     )
     _writes(m.add_argument("--csv", metavar="FILE.csv", help="also write one row per run"))
     m.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-    m.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    m.add_argument(
+        "--quiet", action="store_true", help="no progress lines and no progress bar on stderr"
+    )
+    m.add_argument("--progress", action="store_true", help=RUNS_BAR)
 
 
 def _add_check(sub: argparse._SubParsersAction) -> None:
@@ -364,6 +377,11 @@ def _add_check(sub: argparse._SubParsersAction) -> None:
         help="accepted, as by every command (check prints no progress)",
     )
 
+
+RUNS_BAR = (
+    "draw the progress bar over the runs even when stderr is not a terminal (default: on a "
+    "terminal only)"
+)
 
 EXPORT_DESCRIPTION = (
     "Write the MILP of uavplan solve --method milp, built by the same code and written by "
@@ -579,7 +597,10 @@ def _add_library(sub: argparse._SubParsersAction) -> None:
         sc.add_argument("-o", "--output", metavar="FILE.csv", help="also write one row per path")
     )
     sc.add_argument("--json", action="store_true", help="print one JSON object on stdout")
-    sc.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    sc.add_argument(
+        "--quiet", action="store_true", help="no progress lines and no progress bar on stderr"
+    )
+    sc.add_argument("--progress", action="store_true", help=RUNS_BAR)
 
 
 def _add_verify(sub: argparse._SubParsersAction) -> None:

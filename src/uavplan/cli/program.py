@@ -27,6 +27,7 @@ from . import (
 )
 from .failures import (
     STDOUT,
+    Interrupted,
     Signals,
     StdoutClosed,
     debugging,
@@ -84,6 +85,8 @@ def run(argv: list[str], program: bool = False) -> int:
         except BaseException as exc:  # noqa: BLE001 - every failure gets its exit code
             signals.hold()  # a second signal must not cut the line short (or exit 1)
             code, line = exit_code(exc, signals.received)
+            if isinstance(exc, Interrupted) and exc.output is not None:
+                _print_partial(exc.output)
             if isinstance(exc, StdoutClosed) or (
                 isinstance(exc, OutputError) and exc.path == STDOUT
             ):
@@ -92,6 +95,14 @@ def run(argv: list[str], program: bool = False) -> int:
             if program and (abandoned() or signals.received is not None):
                 _leave(code)
             return code
+
+
+def _print_partial(output: str) -> None:
+    """Print what an interrupted command has to show, whole, before its line (signals are
+    held); a reader gone away or a full disk only loses it."""
+    with contextlib.suppress(Exception):
+        sys.stdout.write(output)
+        sys.stdout.flush()
 
 
 def _leave(code: int) -> NoReturn:

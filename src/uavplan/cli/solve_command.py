@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import math
+import signal
 import sys
 from typing import Any
 
@@ -18,13 +19,13 @@ from ..solvers import Result, Status, solve
 from ..solvers.pipeline.options import OPTIONS
 from ..solvers.pipeline.registry import CERTIFY, find, options_of
 from ..solvers.pipeline.task import make_task
-from .failures import NOT_PROVED
+from .failures import NOT_PROVED, Interrupted
+from .sweep_display import SweepDisplay
 from .usage import (
     as_json,
     as_usage,
     instance_of,
     parse_weights,
-    progress_printer,
     reliability_of,
     turning_of,
     writable,
@@ -58,15 +59,19 @@ def run(args: argparse.Namespace) -> int:
     heuristic = job.method != CERTIFY and not find(job.problem, job.method).exact
     ga = heuristic and "on_generation" in options_of(job.problem, job.method, None)
     bar = _generations_bar(args, ga, options)
+    display = SweepDisplay(args.quiet, args.progress)
     try:
-        with bar:
+        with bar, display:
             result = solve(
                 instance, args.method, args.objective, problem=args.problem,
-                progress=progress_printer(args.quiet), certificate=args.certificate,
+                progress=display.say, on_step=display.step, certificate=args.certificate,
                 source=_source(args), **options,
             )  # fmt: skip
     except OptionError as exc:
         raise as_usage(exc, args) from None
+    except Interrupted as exc:
+        exc.output = _partial(display, instance, args, exc)
+        raise
     if heuristic and result.front:
         _measure(instance, result, args, options)
     if args.plot and result.front:
@@ -90,6 +95,20 @@ def run(args: argparse.Namespace) -> int:
         )
         return NOT_PROVED
     return 0
+
+
+def _partial(
+    display: SweepDisplay, instance: Instance, args: argparse.Namespace, exc: Interrupted
+) -> str | None:
+    """What an interrupted solve prints: the points its sweep proved, status interrupted, as
+    text or JSON (``None`` if no sweep reported a step)."""
+    why = f"interrupted by {signal.Signals(exc.signum).name}"
+    partial = display.partial(instance.name, args.problem, args.objective or "pareto", why)
+    if partial is None:
+        return None
+    if args.json:
+        return as_json(partial.as_dict()) + "\n"
+    return f"{partial.summary()}\n{partial.reason}\n"
 
 
 def _source(args: argparse.Namespace) -> str | None:
