@@ -35,6 +35,14 @@ Driver
     step 2 and tightened by it in step 3, so ties within it count as equal, as in the label
     route.
 
+Progress
+    ``on_step`` receives a :class:`~uavplan.solvers.step.Step` as each budget of step 2 starts
+    and ends: the shortest flown length known within it and, as its bound, the Problem 1
+    optimum :math:`L_1^*(k)` while it runs (the flown optimum once it ends), with the points
+    proved so far, each through the Problem 2 checker. The sweep visits at most the budgets up
+    to the number of correction points, and once G is known, up to the corrections of G's
+    path.
+
 No-fly zones
     The MILP is that of Problem 1 on the relaxation of
     :func:`~uavplan.solvers.turning.zones.relaxation_of` (under the geometric model the points
@@ -65,14 +73,15 @@ from ...model import CheckReport, Instance, check
 from ...model.formulation import build_milp, loosen, removable_by
 from ...model.option_error import OptionError
 from ...model.turning import Turning
-from ..gate import CheckerRejected
+from ..gate import CheckerRejected, certified_point
 from ..labels.known_paths import KnownPaths, pareto_points
 from ..milp.backends import SolveRequest, make_backend
 from ..milp.drivers import milp_front
 from ..milp.run import LENGTH, enters_zone, within_margin
 from ..pipeline.task import Task
-from ..result import Result
+from ..result import FrontPoint, Result
 from ..status import Status, Stop
+from ..step import OnStep, Step
 from ..tolerance import length_tolerance, strictly_shorter
 from .front import (
     Relaxation,
@@ -190,6 +199,7 @@ def milp_turning_front(
     max_sequences: int = MAX_SEQUENCES,
     progress: Callable[[str], None] | None = None,
     incumbents: Sequence[Sequence[int]] = (),
+    on_step: OnStep | None = None,
 ) -> TurningFront:
     """Compute the exact Problem 2 front by MILP enumeration (module docstring).
 
@@ -209,6 +219,8 @@ def milp_turning_front(
         Receives one line per stage.
     incumbents
         Row sequences known to be feasible under ``turning`` (each is examined first).
+    on_step
+        Receives the sweep's steps (module docstring).
     """
     began = time.perf_counter()
     deadline = began + (math.inf if time_limit is None else time_limit)
@@ -243,7 +255,8 @@ def milp_turning_front(
         if p.corrections <= cap:
             run.examine([instance.row_of(i) for i in p.path], "the Problem 1 MILP")
     relaxed = Relaxation(relax)
-    stop, why = _sweep(run, relaxed.fewest, cap, say)
+    steps = None if on_step is None else _Steps(run, relaxed, on_step, began)
+    stop, why = _sweep(run, relaxed.fewest, cap, say, steps)
     stats.search_seconds = time.perf_counter() - t0
     stats.sequences = np.bincount(np.asarray(run.examined, dtype=np.int64), minlength=1).tolist()
     stats.milp_solves, stats.milp_seconds = run.solves, run.solve_seconds
@@ -256,12 +269,61 @@ def milp_turning_front(
     return TurningFront(points, stop, relax, stats, why)
 
 
+class _Steps:
+    """The sweep's :class:`~uavplan.solvers.step.Step` events (module docstring)."""
+
+    def __init__(
+        self, run: _Enumeration, relaxed: Relaxation, on_step: OnStep, began: float
+    ) -> None:
+        self.run, self.relaxed, self.on_step, self.began = run, relaxed, on_step, began
+        self.first = relaxed.fewest
+        self.last = max(run.instance.n - 2, self.first)
+        self.points: list[FrontPoint] = []
+
+    def __call__(self, k: int, ended: bool, exact: bool = False) -> None:
+        incumbent = float(self.run.known(k))
+        if ended:
+            self.points = self._proved(k)
+        bound = incumbent if ended and math.isfinite(incumbent) else float(self.relaxed(k))
+        index = k - self.first + 1
+        total = index if exact else max(self.last - self.first + 1, index)
+        elapsed = time.perf_counter() - self.began
+        self.on_step(
+            Step("milp", index, total, exact, k, incumbent, bound, elapsed, tuple(self.points),
+                 ended)
+        )  # fmt: skip
+
+    def _proved(self, k: int) -> list[FrontPoint]:
+        """The front points with at most ``k`` corrections, each budget up to ``k`` swept."""
+        run, done = self.run, {p.corrections: p for p in self.points}
+        points = []
+        for q, length, rows in pareto_points(run.known.points):
+            if q > k:
+                break
+            if q in done and done[q].length == length:
+                points.append(done[q])
+                continue
+            ids = run.instance.ids_of(rows)
+            examined = sum(1 for c in run.examined if c <= q)
+            point = certified_point(
+                run.instance, ids, Status.OPTIMAL, length, "milp enumeration",
+                turning=run.turning, lower_bound=float(self.relaxed(q)), sequences=examined,
+            )  # fmt: skip
+            points.append(point)
+        return points
+
+
 def _sweep(
-    run: _Enumeration, fewest: int, cap: float, say: Callable[[str], None]
+    run: _Enumeration,
+    fewest: int,
+    cap: float,
+    say: Callable[[str], None],
+    steps: _Steps | None = None,
 ) -> tuple[Stop, str | None]:
     """Steps 2 and 3 of the module docstring: budget after budget from the fewest, with the
     shortest flown length of all found after the first."""
     top = 10**9 if math.isinf(cap) else int(cap)
+    report = steps or (lambda k, ended, exact=False: None)
 
     def within(q: int) -> Callable[[], float]:
         def limit() -> float:
@@ -275,10 +337,14 @@ def _sweep(
         return g - length_tolerance(g) if math.isfinite(g) else math.inf
 
     k = fewest
+    report(k, False)
     stop, why = run.run(float(k), within(k))
     if stop.complete:
         # Whatever the count: the shortest flown length G, or proof that no sequence flies.
         stop, why = run.run(cap, below_shortest)
+        front = pareto_points(run.known.points)
+        if steps is not None and front:
+            steps.last = max(front[-1][0], k)  # G's path: the sweep ends there at the latest
     while stop.complete:
         best_k, overall = float(run.known(k)), float(run.known(top))
         say(
@@ -286,9 +352,12 @@ def _sweep(
             + ("nothing flies" if math.isinf(best_k) else f"{best_k:.4f} m")
             + f" ({len(run.examined)} sequences examined, {run.solves} MILP solves)"
         )
+        report(k, True)
         if math.isinf(overall) or not strictly_shorter(overall, best_k):
+            report(k, True, exact=True)
             break
         k += 1
+        report(k, False)
         stop, why = run.run(float(k), within(k))
     return stop, why
 
@@ -308,5 +377,6 @@ def run(instance: Instance, task: Task) -> Result:
         max_sequences=task["max_sequences"],
         progress=task.say,
         incumbents=[[instance.row_of(p) for p in path] for path in task["incumbents"]],
+        on_step=task["on_step"],
     )
     return turning_result(instance, task, turning, raw, began)

@@ -18,7 +18,7 @@ from ..model.option_error import OptionError
 from ..solvers import Result, Status, solve
 from ..solvers.pipeline.options import OPTIONS
 from ..solvers.pipeline.registry import CERTIFY, find, options_of
-from ..solvers.pipeline.task import make_task
+from ..solvers.pipeline.task import Task, make_task
 from .failures import NOT_PROVED, Interrupted
 from .sweep_display import SweepDisplay
 from .usage import (
@@ -70,7 +70,7 @@ def run(args: argparse.Namespace) -> int:
     except OptionError as exc:
         raise as_usage(exc, args) from None
     except Interrupted as exc:
-        exc.output = _partial(display, instance, args, exc)
+        exc.output = _partial(display, instance, args, exc, job.with_options(**options))
         raise
     if heuristic and result.front:
         _measure(instance, result, args, options)
@@ -98,12 +98,17 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _partial(
-    display: SweepDisplay, instance: Instance, args: argparse.Namespace, exc: Interrupted
+    display: SweepDisplay,
+    instance: Instance,
+    args: argparse.Namespace,
+    exc: Interrupted,
+    job: Task,
 ) -> str | None:
     """What an interrupted solve prints: the points its sweep proved, status interrupted, as
     text or JSON (``None`` if no sweep reported a step)."""
     why = f"interrupted by {signal.Signals(exc.signum).name}"
-    partial = display.partial(instance.name, args.problem, args.objective or "pareto", why)
+    turning = job.turning_for(instance)
+    partial = display.partial(instance.name, job.problem, job.objective, why, turning)
     if partial is None:
         return None
     if args.json:

@@ -28,6 +28,7 @@ from typing import Any
 
 from tqdm import tqdm
 
+from ..model import Turning
 from ..solvers import Result, Status
 from ..solvers.step import Step
 
@@ -123,9 +124,11 @@ class SweepDisplay:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def partial(self, instance: str, problem: int, objective: str, why: str) -> Result | None:
+    def partial(
+        self, instance: str, problem: int, objective: str, why: str, turning: Turning | None
+    ) -> Result | None:
         """The points proved before an interrupt, as a result with status ``interrupted``
-        (``None`` if no sweep reported a step)."""
+        (``None`` if no sweep reported a step); ``turning``: Problem 2's, for the table."""
         last = self.last
         if last is None:
             return None
@@ -143,6 +146,7 @@ class SweepDisplay:
             ),
             stats={"interrupted_at": {"step": last.index, "budget": last.budget}},
             problem=problem,
+            turning=turning,
         )
 
 

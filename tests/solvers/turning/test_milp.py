@@ -61,3 +61,25 @@ def test_a_sequence_limit_gives_feasible_points_bounded_by_the_relaxation(datase
     (p,) = res.front
     assert p.status is Status.FEASIBLE and res.proved_by(p) == []
     assert p.bound == p.lower_bound < p.length
+
+
+def test_the_sweep_reports_each_budget_with_the_points_proved(dataset1):
+    """Each budget of the MILP route's sweep is reported as it starts and ends: k of at most
+    n (exact at the end), the flown incumbent over the Problem 1 optimum as its bound while it
+    runs, the flown optimum once it ends; the points proved so far, each checked under
+    turning, are the front's first ones."""
+    steps = []
+    result = solve(dataset1, problem=2, method="milp", on_step=steps.append)
+    assert result.status is Status.OPTIMAL and len(result.front) == 2
+    final = steps[-1]
+    assert final.exact and final.total == final.index == 2
+    front = [(p.corrections, p.length, p.path) for p in result.front]
+    for s in steps:
+        assert s.budget == result.front[0].corrections + s.index - 1
+        assert s.total >= final.index and s.bound <= s.incumbent
+        assert [(p.corrections, p.length, p.path) for p in s.points] == front[: len(s.points)]
+        assert all(p.report.feasible and p.report.problem == 2 for p in s.points)
+    ended = [s for s in steps if s.ended]
+    assert [len(s.points) for s in ended] == sorted(len(s.points) for s in ended)
+    assert all(s.gap == 0.0 for s in ended) and len(final.points) == 2
+    assert any(not s.ended and s.gap > 0 for s in steps)

@@ -152,3 +152,16 @@ def test_a_process_interrupted_after_the_first_step_exits_130_with_its_points(pr
     assert ran.returncode == 130 and ran.stderr == "uavplan: interrupted by SIGINT\n"
     data = json.loads(ran.stdout)
     assert data["status"] == "interrupted" and [p["corrections"] for p in data["front"]] == [8]
+
+
+def test_an_interrupted_problem_2_front_keeps_its_turning_columns(run_cli, monkeypatch):
+    """Problem 2's MILP route: the first budget's point, flown under turning, with its
+    Problem 1 lower bound, status interrupted."""
+    InterruptAfterFirstStep(signal.SIGINT).install(monkeypatch)
+    ran = run_cli(*MILP, "--problem", "2", "--json")
+    data = ran.json()
+    assert ran.code == 130 and data["status"] == "interrupted" and data["problem"] == 2
+    (point,) = data["front"]
+    assert (point["corrections"], point["path"], point["status"]) == (8, D1_FIRST[2], "optimal")
+    assert point["lower_bound"] == pytest.approx(D1_FIRST[1], rel=1e-9)
+    assert point["length"] > point["lower_bound"] and data["turning"]["radius"] == 200.0
