@@ -28,6 +28,7 @@ from .heuristics import WEIGHT_ROWS, HeuristicResult, run_heuristic
 from .model import Instance, Turning
 from .model.option_error import OptionError
 from .model.quoting import quote
+from .run_done import OnRun, RunDone
 from .solvers import CertificationError, FrontPoint, Result, eq14_weights, same_length, solve
 from .solvers.pipeline.options import (
     COMMAND_OPTIONS,
@@ -124,10 +125,12 @@ def compare(
     exact: Result | None = None,
     progress: Callable[[str], None] | None = None,
     turning: Turning | None = None,
+    on_run: OnRun | None = None,
 ) -> tuple[pd.DataFrame, Result]:
     """Run every entry (randomised ones once per seed 0..seeds-1) and measure the gaps.
 
-    With ``turning`` everything is Problem 2, flown under it.
+    With ``turning`` everything is Problem 2, flown under it. ``on_run`` receives a
+    :class:`~uavplan.run_done.RunDone` as each run ends.
 
     Returns
     -------
@@ -152,23 +155,29 @@ def compare(
     problem = 1 if turning is None else 2
     exact = exact or solve(instance, "label", problem=problem, turning=turning)
     rows: list[dict[str, Any]] = []
-    for entry in entries:
-        randomised = "seed" in options_of(problem, entry.method, None)
-        for seed in range(seeds) if randomised else [None]:
-            began = time.perf_counter()
-            res = run_heuristic(
-                instance,
-                entry.method,
-                seed=seed or 0,
-                preference=preference,
-                generations=generations,
-                population=population,
-                weights=entry.weights,
-                turning=turning,
-            )
-            run = entry.label if seed is None else f"{entry.label} seed {seed}"
-            say(f"{run}: {_said(res)} in {time.perf_counter() - began:.2f} s")
-            rows.append(_row(instance, entry.label, seed, res, exact, preference))
+    plan = [
+        (entry, seed)
+        for entry in entries
+        for seed in (range(seeds) if "seed" in options_of(problem, entry.method, None) else [None])
+    ]
+    for done, (entry, seed) in enumerate(plan, 1):
+        began = time.perf_counter()
+        res = run_heuristic(
+            instance,
+            entry.method,
+            seed=seed or 0,
+            preference=preference,
+            generations=generations,
+            population=population,
+            weights=entry.weights,
+            turning=turning,
+        )
+        run = entry.label if seed is None else f"{entry.label} seed {seed}"
+        took = time.perf_counter() - began
+        say(f"{run}: {_said(res)} in {took:.2f} s")
+        rows.append(_row(instance, entry.label, seed, res, exact, preference))
+        if on_run is not None:
+            on_run(RunDone(done, len(plan), run, took))
     import pandas as pd  # imported on first use: a plain solve needs none
 
     return pd.DataFrame(rows), exact

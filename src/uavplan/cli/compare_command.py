@@ -7,7 +7,8 @@ import argparse
 from ..compare import compare, run_records, summary_table
 from ..model.files import atomic_path
 from ..model.option_error import OptionError
-from .usage import as_json, as_usage, instance_of, progress_printer, turning_of, writable
+from .runs_bar import RunsBar
+from .usage import as_json, as_usage, instance_of, turning_of, writable
 
 FORMATS = {
     **{c: "{:.2f}".format for c in ("corrections", "corrections_sd")},
@@ -25,15 +26,17 @@ def run(args: argparse.Namespace) -> int:
     instance = instance_of(args)
     turning = turning_of(args, instance)
     try:
-        runs, exact = compare(
-            instance,
-            turning=turning,
-            seeds=args.seeds,
-            preference=args.preference,
-            generations=args.generations,
-            population=args.population,
-            progress=progress_printer(args.quiet),
-        )
+        with RunsBar("compare", args.quiet, args.progress) as bar:
+            runs, exact = compare(
+                instance,
+                turning=turning,
+                seeds=args.seeds,
+                preference=args.preference,
+                generations=args.generations,
+                population=args.population,
+                progress=bar.say,
+                on_run=bar.done,
+            )
     except OptionError as exc:
         raise as_usage(exc, args) from None
     table = summary_table(runs, exact)

@@ -14,7 +14,8 @@ from typing import Any
 from ..heuristics import HEURISTICS
 from ..library import LibraryError, definition, front, load, names, read_runs, score
 from ..model.files import atomic_path
-from .usage import DASH, UsageError, as_json, progress_printer, writable, write_own
+from .runs_bar import RunsBar
+from .usage import DASH, UsageError, as_json, writable, write_own
 
 
 def run(args: argparse.Namespace) -> int:
@@ -93,16 +94,18 @@ def _score(args: argparse.Namespace) -> int:
     if chosen is not None:
         for name in chosen:
             definition(name)
-    rows, summary = score(
-        methods,
-        chosen,
-        problem=args.problem,
-        seeds=args.seeds,
-        runs=runs,
-        generations=args.generations,
-        population=args.population,
-        progress=progress_printer(args.quiet),
-    )
+    with RunsBar("library score", args.quiet, args.progress) as bar:
+        rows, summary = score(
+            methods,
+            chosen,
+            problem=args.problem,
+            seeds=args.seeds,
+            runs=runs,
+            generations=args.generations,
+            population=args.population,
+            progress=bar.say,
+            on_run=bar.done,
+        )
     if args.output is not None:
         with atomic_path(args.output) as tmp:
             rows.to_csv(tmp, index=False)

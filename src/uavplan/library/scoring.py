@@ -49,6 +49,7 @@ from ..model.nesting import NestingError
 from ..model.quoting import quote
 from ..model.strict_json import loads as strict_loads
 from ..model.turning import default_turning
+from ..run_done import OnRun, RunDone
 from ..solvers import CertificationError, same_length
 from ..solvers.pipeline.options import COMMAND_OPTIONS, OPTIONS
 from ..solvers.pipeline.registry import options_of
@@ -298,6 +299,7 @@ def score(
     generations: int | None = None,
     population: int | None = None,
     progress: Callable[[str], None] | None = None,
+    on_run: OnRun | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Score methods on library instances against the stored certified fronts.
 
@@ -315,6 +317,11 @@ def score(
         User runs (:func:`read_runs`), each scored on its own problem.
     generations, population
         GA options (default: the GA's).
+    progress
+        Receives one line per run.
+    on_run
+        Receives a :class:`~uavplan.run_done.RunDone` as each heuristic's run ends (user
+        runs are scored, not run, and not counted).
 
     Returns
     -------
@@ -357,26 +364,36 @@ def score(
     if population is not None:
         options["population"] = population
     rows: list[dict[str, Any]] = []
+    plan = [(m, seed) for m in methods for seed in _seeds(m, seeds)]
+    total, done = len(plan) * len(chosen), 0
     for name in chosen:
         todo = [r for r in runs if r.instance == name]
         if not methods and not todo:
             continue
         inst = definition(name).generate()
         turning = default_turning(inst) if problem == 2 else None
-        for m in methods:
-            for seed in range(seeds) if m in ("ga", "ga-traditional") else [None]:
-                began = time.perf_counter()
-                res = run_heuristic(inst, m, seed=seed or 0, turning=turning, **options)
-                took = time.perf_counter() - began
-                found = [res.point.path] if res.point is not None else []
-                rows += _rows(name, inst, problem, m, seed, found, took, res.reason or "")
-                say(f"{name}: {m}{'' if seed is None else f' seed {seed}'}: {took:.2f} s")
+        for m, seed in plan:
+            began = time.perf_counter()
+            res = run_heuristic(inst, m, seed=seed or 0, turning=turning, **options)
+            took = time.perf_counter() - began
+            found = [res.point.path] if res.point is not None else []
+            rows += _rows(name, inst, problem, m, seed, found, took, res.reason or "")
+            label = f"{name}: {m}{'' if seed is None else f' seed {seed}'}"
+            say(f"{label}: {took:.2f} s")
+            done += 1
+            if on_run is not None:
+                on_run(RunDone(done, total, label, took))
         for r in todo:
             rows += _rows(name, inst, r.problem, r.method, r.seed, r.paths, r.runtime_s, "")
     import pandas as pd  # imported on first use
 
     table = pd.DataFrame(rows, columns=list(ROW_COLUMNS))
     return table, summary(table)
+
+
+def _seeds(method: str, seeds: int) -> list[int | None]:
+    """The seeds a method runs with: each GA seed, or one run without."""
+    return list(range(seeds)) if method in ("ga", "ga-traditional") else [None]
 
 
 def summary(rows: pd.DataFrame) -> pd.DataFrame:

@@ -132,3 +132,21 @@ def test_json_types_are_solve_jsons(run_cli):
     exact = run_cli("solve", "dataset2", "--json", "--quiet").json()["front"][0]
     best = min((r for r in runs if r["found"]), key=lambda r: r["length"])
     assert type(best["path"]) is type(exact["path"]) and best["length"] >= exact["length"]
+
+
+def test_a_bar_counts_the_runs_on_a_terminal(run_cli, terminal):
+    """On a terminal a bar counts the runs to the last one, the per-run lines above it."""
+    ran = run_cli("compare", "dataset2", "--seeds", "1", "--generations", "3")
+    total = len(default_entries())
+    assert ran.code == 0 and "compare: 100%" in ran.err and f"{total}/{total} [" in ran.err
+    assert "ga seed 0: " in ran.err and "run/s" not in ran.out
+
+
+@pytest.mark.parametrize(
+    ("flags", "bar"), [((), False), (("--progress",), True), (("--progress", "--quiet"), False)]
+)
+def test_the_runs_bar_off_a_terminal_only_when_asked(run_cli, flags, bar):
+    """Off a terminal no bar (no carriage return) unless --progress; --quiet silences all."""
+    ran = run_cli("compare", "dataset2", "--seeds", "1", "--generations", "3", *flags)
+    assert ran.code == 0 and ("compare: 100%" in ran.err) is bar and ("\r" in ran.err) is bar
+    assert (ran.err == "") is ("--quiet" in flags)

@@ -141,3 +141,20 @@ def test_bench_an_unknown_library_name_is_exit_2(run_cli, tmp_path):
     )
     ran = run_cli("bench", "grid.toml", "-o", "out.csv", "--quiet")
     assert ran.code == 2 and "instances[1].library" in ran.err and ran.err.count("\n") == 1
+
+
+def test_score_shows_a_bar_over_its_runs_on_a_terminal(run_cli, terminal):
+    """On a terminal score's bar counts each run (instance, method, seed) to the last."""
+    ran = run_cli(
+        "library", "score", "--instances", SMALL, "--methods", "astar", "ga", "--seeds", "2",
+        "--generations", "3",
+    )  # fmt: skip
+    assert ran.code == 0, ran.err
+    assert "library score: 100%" in ran.err and "3/3 [" in ran.err
+    assert f"{SMALL}: ga seed 1" in ran.err
+
+
+def test_score_draws_nothing_under_quiet_even_on_a_terminal(run_cli, terminal):
+    """--quiet silences the bar and the lines even on a terminal."""
+    ran = run_cli("library", "score", "--instances", SMALL, "--methods", "astar", "--quiet")
+    assert ran.code == 0 and ran.err == ""
