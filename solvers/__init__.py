@@ -5,7 +5,8 @@ One folder a concept; this top level keeps only what every method shares.
 * Shared by every method: :mod:`.status` (one enum of statuses), :mod:`.result` (the answer;
   its JSON document: :mod:`.result_json`), :mod:`.gate` (the checker every returned path
   passes), :mod:`.tolerance` and :mod:`.front_order` (the one order on lengths, and the one
-  definition of a front), :mod:`.heartbeat` (progress of long solves).
+  definition of a front), :mod:`.heartbeat` (progress of long solves), :mod:`.step` (a
+  sweep's steps, for a progress display).
 * :mod:`.pipeline`: the table (registry, options, task, objectives) and :func:`solve`.
 * :mod:`.labels`: label-setting (Problem 1) and the backward bounds other routes reuse.
 * :mod:`.milp`: the MILP of Eq. 13, its drivers, its model files and :mod:`.milp.backends`.
