@@ -9,18 +9,24 @@ per unreliable point for the cap (:func:`~uavplan.solvers.milp.drivers.milp_fron
 ``failure_cap``). The branch and bound with probability floor 1 is the third method
 (:mod:`uavplan.solvers.reliability.probability_front`). Each point reports the Problem 1 optimum at
 its budget as ``lower_bound``: what certainty costs in metres.
+
+The MILP's sweep reports its steps (``on_step``, :class:`~uavplan.solvers.step.Step`) with
+the points proved so far as Problem 3 points: each through the Problem 3 checker, its exact
+probability 1 confirmed.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from fractions import Fraction
 
 from ...model import Instance, Reliability
 from ..labels.setting import label_front
 from ..milp.drivers import milp_front
 from ..pipeline.task import Task
-from ..result import Result
+from ..result import FrontPoint, Result
 from ..status import Status, Stop
+from ..step import OnStep, Step
 from .goal import Found
 from .result import Answer
 
@@ -78,6 +84,7 @@ def _by_milp(answer: Answer) -> tuple[list[Found], Stop, str | None]:
         time_limit=task.time_limit,
         progress=task["progress"],
         failure_cap=answer.reliability.failure_cap,
+        on_step=None if task["on_step"] is None else _certain_steps(answer, task["on_step"]),
     )
     answer.stats.update(backend=task["backend"], solves=len(milp.stats.get("solves", [])))
     found = [
@@ -88,3 +95,25 @@ def _by_milp(answer: Answer) -> tuple[list[Found], Stop, str | None]:
     if milp.status in (Status.OPTIMAL, Status.INFEASIBLE):
         return found, Stop.COMPLETE, None
     return found, Stop.TIME_LIMIT, milp.reason or "time limit reached"
+
+
+def _certain_steps(answer: Answer, on_step: OnStep) -> OnStep:
+    """``on_step`` given the sweep's steps with their points as Problem 3 points (each
+    checked once, within the budget)."""
+    instance, budget = answer.instance, answer.task["budget"]
+    checked: dict[tuple[int, ...], FrontPoint] = {}
+
+    def certain(point: FrontPoint) -> FrontPoint:
+        if point.path not in checked:
+            rows = tuple(instance.row_of(i) for i in point.path)
+            found = Found(Fraction(1), point.corrections, point.length, rows)
+            checked[point.path] = answer.point(
+                found, True, probability_bound=Fraction(1), lower_bound=True
+            )
+        return checked[point.path]
+
+    def step(s: Step) -> None:
+        kept = [certain(p) for p in s.points if budget is None or p.corrections <= budget]
+        on_step(dataclasses.replace(s, points=tuple(kept)))
+
+    return step

@@ -107,8 +107,10 @@ def _partial(
     """What an interrupted solve prints: the points its sweep proved, status interrupted, as
     text or JSON (``None`` if no sweep reported a step)."""
     why = f"interrupted by {signal.Signals(exc.signum).name}"
-    turning = job.turning_for(instance)
-    partial = display.partial(instance.name, job.problem, job.objective, why, turning)
+    partial = display.partial(
+        instance.name, job.problem, job.objective, why,
+        job.turning_for(instance), job.reliability_for(instance),
+    )  # fmt: skip
     if partial is None:
         return None
     if args.json:

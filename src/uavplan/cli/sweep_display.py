@@ -28,7 +28,7 @@ from typing import Any
 
 from tqdm import tqdm
 
-from ..model import Turning
+from ..model import Reliability, Turning
 from ..solvers import Result, Status
 from ..solvers.step import Step
 
@@ -125,10 +125,17 @@ class SweepDisplay:
         self.close()
 
     def partial(
-        self, instance: str, problem: int, objective: str, why: str, turning: Turning | None
+        self,
+        instance: str,
+        problem: int,
+        objective: str,
+        why: str,
+        turning: Turning | None = None,
+        reliability: Reliability | None = None,
     ) -> Result | None:
         """The points proved before an interrupt, as a result with status ``interrupted``
-        (``None`` if no sweep reported a step); ``turning``: Problem 2's, for the table."""
+        (``None`` if no sweep reported a step); ``turning``, ``reliability``: Problem 2's or
+        3's, for the table."""
         last = self.last
         if last is None:
             return None
@@ -147,6 +154,7 @@ class SweepDisplay:
             stats={"interrupted_at": {"step": last.index, "budget": last.budget}},
             problem=problem,
             turning=turning,
+            reliability=reliability,
         )
 
 

@@ -213,3 +213,23 @@ def test_the_all_fail_milp_on_every_backend(backend):
     res = solve(inst, "milp", "prob1", problem=3, reliability=rel, backend=backend)
     assert res.status is Status.OPTIMAL and res.stats["backend"] == backend
     assert_same_front(pairs(res.front), expected)
+
+
+@pytest.mark.parametrize(("family", "seed"), CASES[:6])
+def test_the_milp_sweep_reports_problem_3_points(family, seed):
+    """The all-fail MILP's steps carry the points proved so far as Problem 3 points (each
+    checked with its exact probability 1), the last step the whole front."""
+    inst, rel = case(family, seed)
+    steps = []
+    res = solve(inst, "milp", "prob1", problem=3, reliability=rel, on_step=steps.append)
+    if not res.front:
+        assert all(not s.points for s in steps)
+        return
+    assert steps[-1].exact and steps[0].points == ()
+    assert [(p.corrections, p.path) for p in steps[-1].points] == [
+        (p.corrections, p.path) for p in res.front
+    ]
+    for s in steps:
+        for p in s.points:
+            assert p.report.problem == 3 and p.report.exact_probability == 1
+            assert p.probability_bound == 1.0 and p.lower_bound is not None
