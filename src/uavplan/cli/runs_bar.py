@@ -35,12 +35,13 @@ class RunsBar:
         self.enabled = shown(quiet, forced)
         self._bar: tqdm | None = None  # type: ignore[type-arg]
         self._lock = threading.Lock()
+        self._closed = False
 
     def done(self, run: RunDone) -> None:
         """Count one run (the ``on_run`` callable)."""
-        if not self.enabled:
-            return
         with self._lock:
+            if not self.enabled or self._closed:
+                return
             if self._bar is None:
                 self._bar = tqdm(
                     total=run.total, desc=self.what, unit="run", file=sys.stderr, leave=True,
@@ -63,6 +64,7 @@ class RunsBar:
     def close(self) -> None:
         """End the bar, its last state left on its own line."""
         with self._lock:
+            self._closed = True
             if self._bar is not None:
                 self._bar.close()
                 self._bar = None

@@ -78,12 +78,13 @@ class SweepDisplay:
         self.began = time.perf_counter()
         self._bar: _Bar | None = None
         self._lock = threading.Lock()
+        self._closed = False
 
     def step(self, step: Step) -> None:
         """Take one step of the sweep (the ``on_step`` option)."""
         with self._lock:
             self.last = step
-            if not self.enabled:
+            if not self.enabled or self._closed:  # a solver's thread may outlive the bar
                 return
             if self._bar is None:
                 self._bar = _Bar(
@@ -114,6 +115,7 @@ class SweepDisplay:
     def close(self) -> None:
         """End the bar, its last state left on its own line."""
         with self._lock:
+            self._closed = True
             if self._bar is not None:
                 self._bar.close()
                 self._bar = None

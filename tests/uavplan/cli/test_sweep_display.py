@@ -165,3 +165,39 @@ def test_an_interrupted_problem_2_front_keeps_its_turning_columns(run_cli, monke
     assert (point["corrections"], point["path"], point["status"]) == (8, D1_FIRST[2], "optimal")
     assert point["lower_bound"] == pytest.approx(D1_FIRST[1], rel=1e-9)
     assert point["length"] > point["lower_bound"] and data["turning"]["radius"] == 200.0
+
+
+class _Stream:
+    def __init__(self, tty):
+        self.tty = tty
+
+    def isatty(self):
+        return self.tty
+
+
+@pytest.mark.parametrize(
+    ("quiet", "forced", "tty", "drawn"),
+    [
+        (False, False, True, True),
+        (False, False, False, False),
+        (False, True, False, True),
+        (True, True, True, False),
+        (True, False, True, False),
+    ],
+)
+def test_the_bar_is_drawn_on_a_terminal_or_when_asked_never_when_quiet(quiet, forced, tty, drawn):
+    """The one rule of every bar: --quiet wins, then --progress, then whether stderr is a
+    terminal."""
+    assert sweep_display.shown(quiet, forced, _Stream(tty)) is drawn
+
+
+def test_a_step_after_the_bar_closed_is_kept_not_drawn(capsys):
+    """A step that a solver's thread reports after the command closed its bar (an interrupt)
+    is kept for the partial front but draws nothing."""
+    from uavplan.solvers.step import Step
+
+    display = sweep_display.SweepDisplay(forced=True)
+    display.close()
+    step = Step("milp", 1, 3, False, 8, 1.0, 0.5, 0.1, ())
+    display.step(step)
+    assert display.last is step and capsys.readouterr().err == ""
