@@ -53,6 +53,7 @@ import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from ...model import Instance, Reliability
 from ...model.files import atomic_path, check_target
@@ -175,9 +176,7 @@ def export_model(
     OptionError
         If an option is refused (a ``ValueError`` naming the keyword).
     """
-    import highspy  # imported on first use (with its backend): a solve by labels needs neither
-
-    from .backends.highs import HighsBackend, quiet_stdout
+    from .backends.highs import HighsBackend  # on first use: a solve by labels needs none
 
     check_target(path, *MODEL_SUFFIXES)
     failure_cap = _failure_cap(instance, problem, reliability)
@@ -206,7 +205,17 @@ def export_model(
         columns=data.shape[1],
         integers=int(data.integrality.sum()),
     )
-    with atomic_path(path) as tmp:
+    _write(h, written)
+    return written
+
+
+def _write(h: Any, written: ModelFile) -> None:
+    """Have HiGHS write its model to ``written.path`` (whole or not at all), the header first."""
+    import highspy
+
+    from .backends.highs import quiet_stdout
+
+    with atomic_path(written.path) as tmp:
         with quiet_stdout():
             status = h.writeModel(tmp)
         if status == highspy.HighsStatus.kError:
@@ -215,7 +224,6 @@ def export_model(
             # HiGHS warns when it replaces names it cannot write: the names are then wrong
             raise RuntimeError(f"HiGHS's writer changed the model's names ({status})")
         _prepend(Path(tmp), _header(written))
-    return written
 
 
 def _failure_cap(instance: Instance, problem: int, reliability: Reliability | None) -> float | None:

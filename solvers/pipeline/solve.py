@@ -115,6 +115,12 @@ def solve(
     OutputError
         If ``certificate`` cannot be written (a ``ValueError``), before anything is solved.
 
+    Notes
+    -----
+    The function is long only by its signature and this docstring: every option is a keyword
+    of its own, so that a misspelt one is refused by Python and each is documented here; the
+    body is the steps of the module docstring, each a function of its own.
+
     Examples
     --------
     >>> import uavplan

@@ -331,31 +331,11 @@ def score(
     CertificationError
         If a path beats a certified front.
     """
-    if problem not in SCORE_PROBLEMS:
-        raise LibraryError(f"problem: expected 1 or 2, got {quote(problem)}")
-    for m in methods:
-        if m not in HEURISTICS:
-            raise LibraryError(
-                f"method: unknown heuristic {quote(m)} (known: {', '.join(HEURISTICS)})"
-            )
-    why = COMMAND_OPTIONS["seeds"].refuse(seeds)
-    if why is not None:
-        raise LibraryError(f"seeds: {why}")
-    for name, value in (("generations", generations), ("population", population)):
-        if value is not None and not any(name in options_of(1, m, None) for m in methods):
-            raise LibraryError(f"{name}: applies only to the GAs, and none is run")
-        why = None if value is None else OPTIONS[name].refuse(value)
-        if why is not None:
-            raise LibraryError(f"{name}: {why}")
+    options = _score_options(methods, problem, seeds, generations, population)
     chosen = list(definitions()) if names is None else list(names)
     for name in chosen:
         definition(name)
     say = progress or (lambda _line: None)
-    options: dict[str, Any] = {}
-    if generations is not None:
-        options["generations"] = generations
-    if population is not None:
-        options["population"] = population
     rows: list[dict[str, Any]] = []
     for name in chosen:
         todo = [r for r in runs if r.instance == name]
@@ -377,6 +357,38 @@ def score(
 
     table = pd.DataFrame(rows, columns=list(ROW_COLUMNS))
     return table, summary(table)
+
+
+def _score_options(
+    methods: Sequence[str],
+    problem: int,
+    seeds: int,
+    generations: int | None,
+    population: int | None,
+) -> dict[str, Any]:
+    """Refuse what :func:`score` cannot run (a ``LibraryError`` naming the argument); return
+    the GA options given."""
+    if problem not in SCORE_PROBLEMS:
+        raise LibraryError(f"problem: expected 1 or 2, got {quote(problem)}")
+    for m in methods:
+        if m not in HEURISTICS:
+            raise LibraryError(
+                f"method: unknown heuristic {quote(m)} (known: {', '.join(HEURISTICS)})"
+            )
+    why = COMMAND_OPTIONS["seeds"].refuse(seeds)
+    if why is not None:
+        raise LibraryError(f"seeds: {why}")
+    options: dict[str, Any] = {}
+    for name, value in (("generations", generations), ("population", population)):
+        if value is None:
+            continue
+        if not any(name in options_of(1, m, None) for m in methods):
+            raise LibraryError(f"{name}: applies only to the GAs, and none is run")
+        why = OPTIONS[name].refuse(value)
+        if why is not None:
+            raise LibraryError(f"{name}: {why}")
+        options[name] = value
+    return options
 
 
 def summary(rows: pd.DataFrame) -> pd.DataFrame:
