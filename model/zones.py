@@ -40,6 +40,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .accepted_input import MAX_COORDINATE
+from .zone_predicates import point_in_zone, segments_boxes, segments_cylinders, segments_spheres
+
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
 
@@ -66,6 +69,17 @@ def _finite(name: str, value: object) -> float:
     x = float(value)
     if not math.isfinite(x):
         raise ValueError(f"field '{name}': must be finite, got {x!r}")
+    return _in_range(name, x)
+
+
+def _in_range(name: str, x: float) -> float:
+    """``x`` if within the accepted coordinates: the range every predicate decides exactly
+    and no square of which overflows (:mod:`uavplan.model.zone_predicates`)."""
+    if abs(x) > MAX_COORDINATE:
+        raise ValueError(
+            f"field '{name}': outside the accepted coordinates, -{MAX_COORDINATE:g} to "
+            f"{MAX_COORDINATE:g} m, got {x!r}"
+        )
     return x
 
 
@@ -83,7 +97,7 @@ def _end(name: str, value: object, infinite: float) -> float:
     x = float(value)
     if math.isnan(x) or (math.isinf(x) and x != infinite):
         raise ValueError(f"field '{name}': must be finite or {infinite!r}, got {x!r}")
-    return x
+    return x if math.isinf(x) else _in_range(name, x)
 
 
 def _name(value: object) -> str:
@@ -110,9 +124,9 @@ class Sphere:
         object.__setattr__(self, "name", _name(self.name))
 
     def contains(self, p: Point) -> bool:
-        """Whether point ``p`` lies inside (not on the surface)."""
-        dx, dy, dz = float(p[0]) - self.x, float(p[1]) - self.y, float(p[2]) - self.z
-        return dx * dx + dy * dy + dz * dz < self.radius * self.radius
+        """Whether point ``p`` lies inside (not on the surface), exactly."""
+        point = [float(p[0]), float(p[1]), float(p[2])]
+        return point_in_zone("sphere", point, [self.x, self.y, self.z, self.radius])
 
     @property
     def extent(self) -> tuple[float, float, float, float, float]:
@@ -152,10 +166,11 @@ class Cylinder:
         object.__setattr__(self, "name", _name(self.name))
 
     def contains(self, p: Point) -> bool:
-        """Whether point ``p`` lies inside (not on the surface)."""
-        dx, dy = float(p[0]) - self.x, float(p[1]) - self.y
-        z = float(p[2])
-        return dx * dx + dy * dy < self.radius * self.radius and self.bottom < z < self.top
+        """Whether point ``p`` lies inside (not on the surface), exactly."""
+        point = [float(p[0]), float(p[1]), float(p[2])]
+        return point_in_zone(
+            "cylinder", point, [self.x, self.y, self.radius, self.bottom, self.top]
+        )
 
     @property
     def extent(self) -> tuple[float, float, float, float, float]:
@@ -268,83 +283,13 @@ def zone_to_dict(zone: Zone) -> dict[str, object]:
 
 
 # ---------------------------------------------------------------------------------------------
-# Straight legs, many at once: P (m, 3), Q (m, 3), each tested against the zone of its pair.
-
-_EMPTY = (np.inf, -np.inf)
-
-
-def _quadratic_below(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The open interval of t where ``a t^2 + b t + c < 0`` (``a >= 0``), as ``(lo, hi)``;
-    an empty interval is ``(inf, -inf)``, all of t ``(-inf, inf)``."""
-    disc = b * b - 4.0 * a * c
-    root = np.sqrt(np.where(disc > 0.0, disc, 0.0))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t1 = (-b - root) / (2.0 * a)
-        t2 = (-b + root) / (2.0 * a)
-    proper = (a > 0.0) & (disc > 0.0)
-    flat = a == 0.0  # a vertical leg against a cylinder's side: b is 0 as well
-    lo = np.where(proper, t1, np.where(flat & (c < 0.0), -np.inf, np.inf))
-    hi = np.where(proper, t2, np.where(flat & (c < 0.0), np.inf, -np.inf))
-    return lo, hi
-
-
-def _slab(
-    p: np.ndarray, d: np.ndarray, lo: np.ndarray, hi: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """The open interval of t where ``lo < p + t d < hi``."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t_lo = (lo - p) / d
-        t_hi = (hi - p) / d
-    moving = d != 0.0
-    inside = (lo < p) & (p < hi)
-    first = np.where(moving, np.minimum(t_lo, t_hi), np.where(inside, -np.inf, np.inf))
-    last = np.where(moving, np.maximum(t_lo, t_hi), np.where(inside, np.inf, -np.inf))
-    return first, last
-
-
-def _meets_leg(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Whether the open interval ``(lo, hi)`` and the closed [0, 1] share a point."""
-    return (lo < hi) & (lo < 1.0) & (hi > 0.0)
-
-
-def _segments_spheres(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Straight legs against spheres ``z`` = (m, 4): cx, cy, cz, r."""
-    d = q - p
-    w = p - z[:, :3]
-    a = (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2]
-    b = 2.0 * ((w[:, 0] * d[:, 0] + w[:, 1] * d[:, 1]) + w[:, 2] * d[:, 2])
-    c = (w[:, 0] * w[:, 0] + w[:, 1] * w[:, 1]) + w[:, 2] * w[:, 2] - z[:, 3] * z[:, 3]
-    lo, hi = _quadratic_below(a, b, c)
-    return _meets_leg(lo, hi)
-
-
-def _segments_cylinders(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Straight legs against cylinders ``z`` = (m, 5): cx, cy, r, bottom, top."""
-    d = q - p
-    wx, wy = p[:, 0] - z[:, 0], p[:, 1] - z[:, 1]
-    a = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]
-    b = 2.0 * (wx * d[:, 0] + wy * d[:, 1])
-    c = (wx * wx + wy * wy) - z[:, 2] * z[:, 2]
-    lo, hi = _quadratic_below(a, b, c)
-    z_lo, z_hi = _slab(p[:, 2], d[:, 2], z[:, 3], z[:, 4])
-    return _meets_leg(np.maximum(lo, z_lo), np.minimum(hi, z_hi))
-
-
-def _segments_boxes(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Straight legs against boxes ``z`` = (m, 6): xmin, ymin, zmin, xmax, ymax, zmax."""
-    d = q - p
-    lo = np.full(p.shape[0], -np.inf)
-    hi = np.full(p.shape[0], np.inf)
-    for k in range(3):
-        first, last = _slab(p[:, k], d[:, k], z[:, k], z[:, k + 3])
-        lo, hi = np.maximum(lo, first), np.minimum(hi, last)
-    return _meets_leg(lo, hi)
-
+# Straight legs, many at once: P (m, 3), Q (m, 3), each tested against the zone of its pair,
+# exactly (:mod:`uavplan.model.zone_predicates`).
 
 _SEGMENT_TESTS = {
-    "sphere": _segments_spheres,
-    "cylinder": _segments_cylinders,
-    "box": _segments_boxes,
+    "sphere": segments_spheres,
+    "cylinder": segments_cylinders,
+    "box": segments_boxes,
 }
 
 
@@ -501,7 +446,12 @@ class ZoneSet:
         first term where X projects onto the segment, the second beyond an end): a pair is
         kept iff the zone's horizontal disc comes within ``cap`` of the segment's horizontal
         projection and its heights within ``cap`` of the segment's, both widened against
-        rounding. Straight legs (``reach = d``) have ``cap`` about 0. The pairs to test are
+        rounding: every value compared below (a zone's extent, the parameter of the nearest
+        point, its distance, the heights, the tree's distances) is within about ``20 u span``
+        of its exact value (``u = 2**-53``, ``span`` the largest magnitude of every number
+        involved), and ``cap`` is widened by ``1e-7 (1 + span)``, above that by eight orders
+        of magnitude, so no pair the exact test would find blocked is dropped.
+        Straight legs (``reach = d``) have ``cap`` about 0. The pairs to test are
         found with the k-d tree, queried from points along each leg's projection: pieces
         short enough that each piece's ball holds about one zone centre (one piece per leg
         when the zones are sparse), found tree against tree
@@ -518,7 +468,8 @@ class ZoneSet:
         chord = np.sqrt((d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2])
         wide = np.maximum(reach * (1.0 + 1e-9) + 1e-9, chord)
         cap = np.maximum(0.5 * np.sqrt(wide * wide - chord * chord), wide - chord)
-        span = np.abs(ext[:, :2]).max() + np.abs(p).max() + np.abs(q).max() + float(wide.max())
+        finite = np.abs(np.where(np.isfinite(ext), ext, 0.0))
+        span = float(finite.max()) + np.abs(p).max() + np.abs(q).max() + float(wide.max())
         cap = cap + 1e-7 * (1.0 + span)  # far above the rounding of the distances below
         legs, zones = self._near(p, d, cap)
         out_l, out_z = [none], [none]
