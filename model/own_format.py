@@ -171,9 +171,9 @@ def _header_block(
         try:
             parsed = tomllib.loads(body)
         except tomllib.TOMLDecodeError as exc:
-            raise InstanceError(
-                label, f"bad header line {body!r} ({exc})", line_no, "parameters"
-            ) from None
+            what = "zone" if body.split("=", 1)[0].strip() == "zone" else "parameters"
+            line = "zone line" if what == "zone" else "header line"
+            raise InstanceError(label, f"bad {line} {body!r} ({exc})", line_no, what) from None
         for key, value in parsed.items():
             if key == "zone":
                 zone_lines.append((line_no, value))

@@ -422,11 +422,16 @@ def own_lines(zone_line: str) -> str:
         ('{shape = "sphere", x = 10.0, y = 10.0, z = 0.0, radius = 1.0, colour = "red"}', "colour"),
         ('{shape = "sphere", x = 10.0, y = 10.0, z = 0.0}', "radius"),
         ('{shape = "sphere", x = 0.0, y = 0.0, z = 0.0, radius = 1.0}', "zone"),
+        ('{shape = "sphere", x = 1.0, x = 2.0, y = 10.0, z = 0.0, radius = 1.0}', "zone"),
+        ('{shape = "sphere", x = 10.0,', "zone"),
+        ('{shape = "sphere", x = 5e159, y = 0.0, z = 0.0, radius = 1e160}', "x"),
+        ('{shape = "cylinder", x = 10.0, y = 10.0, radius = 1e10}', "radius"),
     ],
 )
 def test_validation_from_a_file(tmp_path, zone_line: str, field: str) -> None:
-    """A bad zone line of an own-format file is one InstanceError line naming the file, the
-    zone's line and the field."""
+    """A bad zone line of an own-format file (a bad value, a duplicate key, bad TOML, a number
+    beyond the accepted coordinates) is one InstanceError line naming the file, the zone's
+    line and the field."""
     path = tmp_path / "bad.csv"
     text = own_lines(zone_line)
     path.write_text(text)
