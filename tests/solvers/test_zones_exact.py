@@ -11,7 +11,7 @@ from itertools import product
 import numpy as np
 import pytest
 
-from uavplan.model import Instance, Reliability, check
+from uavplan.model import Instance, Reliability, check, load
 from uavplan.model.formulation import FORMULATIONS
 from uavplan.model.generator import generate
 from uavplan.model.zones import Box, Cylinder, Sphere
@@ -19,7 +19,7 @@ from uavplan.solvers import BACKENDS, Status, solve
 from uavplan.solvers.tolerance import same_length
 
 import oracle
-from helpers import random_instance
+from helpers import E, S, make_instance, random_instance
 from milp_checks import installed
 
 REL = Reliability(0.8, 5.0)
@@ -337,3 +337,37 @@ def test_an_exported_model_honours_the_zones(tmp_path, formulation: str) -> None
     found, left = path_from_columns(values, int(inst.ids[inst.start]))
     assert status == "Optimal" and left == 0 and same_length(objective, shortest.length)
     assert check(inst, found).feasible
+
+
+# ---------------------------------------------------------------------------------------------
+# A leg ending exactly on a surface
+
+
+A_FAR = (14716.741110468914, -4688.121005667606, -6076.222442523971)
+B_ON = (5038.0, 8591.0, -129.0)
+ON_B = {
+    # 1122² = 528² + 792² + 594²: B is on the sphere; 1105² = 663² + 884²: on the column
+    "sphere": Sphere(4510.0, 9383.0, -723.0, 1122.0),
+    "column": Cylinder(4375.0, 9475.0, 1105.0),
+    "drum": Cylinder(4375.0, 9475.0, 1105.0, bottom=-500.0, top=500.0),
+}
+
+
+@pytest.mark.parametrize("zone", ON_B.values(), ids=ON_B)
+def test_a_leg_ending_on_a_surface_is_flown_by_every_method(zone) -> None:
+    """A zone whose surface holds B, the leg from A to B coming from outside: the checker,
+    label-setting, the MILP and certify all take the direct leg; with A on the far side, so
+    that the leg crosses the zone before reaching B, all four find no path."""
+    params = load("dataset1").params
+    inst = make_instance([(S, *A_FAR), (E, *B_ON)], params).with_zones([zone])
+    assert check(inst, [0, 1]).feasible
+    expected = [(0, float(np.linalg.norm(np.subtract(B_ON, A_FAR))))]
+    assert round(expected[0][1], 4) == 17475.1978
+    for method in ("label", "milp", "certify"):
+        assert_front(solve(inst, method), expected, inst)
+    c = np.array([zone.x, zone.y, getattr(zone, "z", B_ON[2])])
+    beyond = tuple(2.0 * c - np.array(B_ON))  # B's mirror through the centre: across the zone
+    crossing = make_instance([(S, *beyond), (E, *B_ON)], params).with_zones([zone])
+    assert not check(crossing, [0, 1]).feasible
+    for method in ("label", "milp", "certify"):
+        assert_front(solve(crossing, method), [], crossing)
