@@ -65,6 +65,8 @@ def _best(repeat: int, work) -> float:
 def _instance(area_km: float, count: int, radius: tuple[float, float]):
     from uavplan.model import generate
 
+    if not count:  # a radius range without zones is refused
+        return generate(area_km, seed=1)
     return generate(area_km, seed=1, zones=count, zone_radius=radius)
 
 

@@ -71,74 +71,62 @@ def _signs(value: np.ndarray, m: np.ndarray, k: int) -> tuple[np.ndarray, np.nda
     return value < -e, value > e
 
 
-def _dot(a: list[np.ndarray], b: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """The dot product of two vectors (lists of components) and its absolute tree."""
-    value = a[0] * b[0]
-    mag = np.abs(value)
-    for x, y in zip(a[1:], b[1:]):
-        t = x * y
-        value = value + t
-        mag = mag + np.abs(t)
-    return value, mag
-
-
-def _cross2(w: list[np.ndarray], d: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-    """:math:`|W \\times D|^2` and its absolute tree, in two or three dimensions."""
-    if len(w) == 2:
-        parts = [(w[0] * d[1], w[1] * d[0])]
-    else:
-        parts = [(w[1] * d[2], w[2] * d[1]), (w[2] * d[0], w[0] * d[2]), (w[0] * d[1], w[1] * d[0])]
-    comps = [a - b for a, b in parts]
-    mags = [np.abs(a) + np.abs(b) for a, b in parts]
-    return _dot(comps, comps)[0], _dot(mags, mags)[0]
+def _rows_dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The dot product of each row of ``a`` with the same row of ``b`` (any order of the
+    sum: the bound counts ``dim - 1`` additions whatever the order)."""
+    return np.einsum("ij,ij->i", a, b)
 
 
 def _ball_filter(
-    p: list[np.ndarray], q: list[np.ndarray], c: list[np.ndarray], r: np.ndarray
+    p: np.ndarray, q: np.ndarray, c: np.ndarray, r: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Where the legs certainly enter and certainly miss the open balls (discs in two
-    dimensions) of centres ``c`` and radii ``r``: the module's five signs, filtered."""
+    """Where the legs certainly enter and certainly miss the open balls (discs when the
+    arrays have two columns) of centres ``c`` and radii ``r``: the module's five signs,
+    filtered."""
     with np.errstate(over="ignore", invalid="ignore"):  # out of range: undecided, exact
         return _ball_filter_signs(p, q, c, r)
 
 
 def _ball_filter_signs(
-    p: list[np.ndarray], q: list[np.ndarray], c: list[np.ndarray], r: np.ndarray
+    p: np.ndarray, q: np.ndarray, c: np.ndarray, r: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    dim = len(p)
-    w = [ci - pi for ci, pi in zip(c, p)]
-    v = [ci - qi for ci, qi in zip(c, q)]
-    d = [qi - pi for qi, pi in zip(q, p)]
+    dim = p.shape[1]
+    w, v, d = c - p, c - q, q - p
     r2 = r * r
     # roundings k: a difference 1, a product of two 3, a dot product 3 + (dim - 1)
     k_dot = 3 + dim - 1
-    ww, _ = _dot(w, w)
-    vv, _ = _dot(v, v)
+    ww, vv = _rows_dot(w, w), _rows_dot(v, v)
     a_in, a_out = _signs(ww - r2, ww + r2, k_dot + 1)
     b_in, b_out = _signs(vv - r2, vv + r2, k_dot + 1)
-    wd, wd_m = _dot(w, d)
-    vd, vd_m = _dot(v, d)
-    wd_neg, wd_pos = _signs(wd, wd_m, k_dot)
-    vd_neg, vd_pos = _signs(vd, vd_m, k_dot)
-    cross, cross_m = _cross2(w, d)
-    dd, _ = _dot(d, d)
-    rd = r2 * dd
+    aw, ad = np.abs(w), np.abs(d)
+    wd_neg, wd_pos = _signs(_rows_dot(w, d), _rows_dot(aw, ad), k_dot)
+    vd_neg, vd_pos = _signs(_rows_dot(v, d), _rows_dot(np.abs(v), ad), k_dot)
+    if dim == 2:
+        left, right = w[:, 0] * d[:, 1], w[:, 1] * d[:, 0]
+        cross, cross_m = left - right, np.abs(left) + np.abs(right)
+        cross, cross_m = cross * cross, cross_m * cross_m
+    else:
+        left = w[:, [1, 2, 0]] * d[:, [2, 0, 1]]
+        right = w[:, [2, 0, 1]] * d[:, [1, 2, 0]]
+        comps, mags = left - right, np.abs(left) + np.abs(right)
+        cross, cross_m = _rows_dot(comps, comps), _rows_dot(mags, mags)
+    rd = r2 * _rows_dot(d, d)
     # a cross component 4, its square 9, their sum 9 + (components - 1); r^2 |D|^2 2 + k_dot
     k_cross = 9 + (0 if dim == 2 else 2)
     c_in, c_out = _signs(cross - rd, cross_m + rd, max(k_cross, k_dot + 2) + 1)
     interior = wd_pos & vd_neg
-    not_interior = wd_neg | vd_pos | np.all([x == 0.0 for x in d], axis=0)  # P == Q
+    not_interior = wd_neg | vd_pos | ~d.any(axis=1)  # or P == Q
     enters = a_in | b_in | (interior & c_in)
     misses = a_out & b_out & (not_interior | c_out)
     return enters, misses
 
 
 def _large(*arrays: np.ndarray) -> np.ndarray:
-    """Rows where some finite input exceeds what the float bound covers."""
+    """Rows where some input exceeds what the float bound covers (or is not finite)."""
     out = np.zeros(arrays[0].shape[0], dtype=bool)
     for a in arrays:
-        a = np.where(np.isfinite(a), a, 0.0)
-        out |= (np.abs(a) > _SAFE).reshape(a.shape[0], -1).any(axis=1)
+        if not np.abs(a).max(initial=0.0) <= _SAFE:  # rarely: the accepted range is far below
+            out |= ~(np.abs(a) <= _SAFE).all(axis=1)
     return out
 
 
@@ -228,23 +216,17 @@ def box_exact(p: list[float], q: list[float], z: list[float]) -> bool:
 # Many legs at once: P (m, 3), Q (m, 3), each against the zone of its row.
 
 
-def _columns(a: np.ndarray) -> list[np.ndarray]:
-    return [a[:, k] for k in range(a.shape[1])]
-
-
 def segments_spheres(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
     """Straight legs against spheres ``z`` = (m, 4): cx, cy, cz, r."""
     large = _large(p, q, z)
-    enters, misses = _ball_filter(_columns(p), _columns(q), _columns(z[:, :3]), z[:, 3])
+    enters, misses = _ball_filter(p, q, z[:, :3], z[:, 3])
     return _settle(enters & ~large, misses & ~large, sphere_exact, p, q, z)
 
 
 def segments_cylinders(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
     """Straight legs against cylinders ``z`` = (m, 5): cx, cy, r, bottom, top."""
-    large = _large(p, q, z)
-    enters, misses = _ball_filter(
-        _columns(p[:, :2]), _columns(q[:, :2]), _columns(z[:, :2]), z[:, 2]
-    )
+    large = _large(p, q, z[:, :3])  # the ends are only compared, exactly
+    enters, misses = _ball_filter(p[:, :2], q[:, :2], z[:, :2], z[:, 2])
     low, high = np.minimum(p[:, 2], q[:, 2]), np.maximum(p[:, 2], q[:, 2])
     bottom, top = z[:, 3], z[:, 4]
     off_slab = (high <= bottom) | (low >= top)  # the open slab holds no point of the leg
