@@ -383,11 +383,15 @@ def arc_blocked(
     centre = pv + re2
     cuts = sorted({0.0, angle, *(s for s in _arc_cuts(zone, centre, ru, re2) if 0.0 < s < angle)})
     for s0, s1 in zip(cuts, cuts[1:]):
-        s = 0.5 * (s0 + s1)
-        point = pv + math.sin(s) * ru + (1.0 - math.cos(s)) * re2
-        if zone.contains(point):
+        if zone.contains(_arc_point(pv, ru, re2, 0.5 * (s0 + s1))):
             return True
     return False
+
+
+def _arc_point(p: np.ndarray, ru: np.ndarray, re2: np.ndarray, s: float) -> np.ndarray:
+    """The point at angle ``s`` of the arc from ``p`` (``ru`` = R u, ``re2`` = R e2): the one
+    formula for the pieces' midpoints and for the tangent point the straight part starts at."""
+    return p + math.sin(s) * ru + (1.0 - math.cos(s)) * re2
 
 
 # ---------------------------------------------------------------------------------------------
@@ -585,9 +589,7 @@ class ZoneSet:
         else:
             e2 = (np.asarray(leg.centre) - pv) / radius
             uv = np.asarray(u, dtype=float)
-            tangent = (
-                pv + math.sin(leg.angle) * radius * uv + (1.0 - math.cos(leg.angle)) * (radius * e2)
-            )
+            tangent = _arc_point(pv, radius * uv, radius * e2, leg.angle)
         for k in sorted(int(z) for z in near):
             zone = self.zones[k]
             if e2 is not None and arc_blocked(zone, pv, u, e2, radius, leg.angle):

@@ -18,6 +18,7 @@ from uavplan.model.zones import (
     Cylinder,
     Sphere,
     ZoneSet,
+    _arc_point,
     _row,
     arc_blocked,
     zone_from_dict,
@@ -242,7 +243,7 @@ def flown_by_loop(zones: tuple, p, u, q, radius: float) -> int:
         tangent, e2 = np.asarray(p), None
     else:
         e2 = (np.asarray(leg.centre) - p) / radius
-        tangent = p + math.sin(leg.angle) * radius * u + (1.0 - math.cos(leg.angle)) * radius * e2
+        tangent = _arc_point(p, radius * u, radius * e2, leg.angle)
     for k, zone in enumerate(zones):
         if e2 is not None and arc_blocked(zone, p, u, e2, radius, leg.angle):
             return k
@@ -348,6 +349,33 @@ def test_arc_grazing_a_sphere_is_allowed() -> None:
     assert arc_blocked(Sphere(0.0, 250.0, 0.0, 50.5), p, u, e2, 100.0, math.pi)
     assert not arc_blocked(Sphere(0.0, 250.0, 0.0, 50.5), p, u, e2, 100.0, math.pi / 4)
     assert not arc_blocked(BALL, p, u, e2, 100.0, 0.0)
+
+
+@pytest.mark.parametrize("shape", ["sphere", "column"])
+def test_a_flown_leg_ending_on_a_surface_is_clear(shape: str) -> None:
+    """A turning leg whose straight part ends exactly on a zone's surface, coming from
+    outside, is clear under the flown test as under the segment test of its straight part;
+    with the zone a hair nearer, so that the end lies inside, both say blocked. A leg from a
+    free heading (flown straight) gets the chord's answer."""
+    p, u, q = np.zeros(3), np.array([0.0, 1.0, 0.0]), np.array([1000.0, 5000.0, 0.0])
+    if shape == "sphere":  # 110² = 20² + 60² + 90²
+        touching, nearer = (
+            Sphere(1020.0, 5060.0, 90.0, 110.0),
+            Sphere(1020.0 - 2**-40, 5060.0, 90.0, 110.0),
+        )
+    else:  # 130² = 50² + 120²
+        touching, nearer = Cylinder(1050.0, 5120.0, 130.0), Cylinder(1050.0 - 2**-40, 5120.0, 130.0)
+    leg = turn_leg(tuple(p), tuple(u), tuple(q), 200.0)
+    assert leg.manoeuvre == "turn" and leg.arc > 0.0
+    e2 = (np.asarray(leg.centre) - p) / 200.0
+    tangent = _arc_point(p, 200.0 * u, 200.0 * e2, leg.angle)
+    for zone, expected in ((touching, -1), (nearer, 0)):
+        zones = ZoneSet((zone,))
+        assert zones.first_blocking_flown(p, u, q, 200.0, "geometric") == expected
+        assert zones.first_blocking(tangent, q)[0] == expected
+        assert not arc_blocked(zone, p, u, e2, 200.0, leg.angle)
+        assert zones.first_blocking_flown(p, None, q, 200.0, "geometric") == expected  # chord
+        assert zones.first_blocking(p, q)[0] == expected
 
 
 # ---------------------------------------------------------------------------------------------
