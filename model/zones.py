@@ -15,14 +15,19 @@ Arithmetic
     This module's arithmetic is the definition of a blocked leg, as
     :mod:`uavplan.model.flown_leg`'s is of a flown length: the checker and every solver call
     these functions, so they decide every leg alike, to the bit. A straight leg
-    :math:`P + t(Q - P)`, :math:`t \in [0, 1]`, is tested in closed form: each condition of
-    the zone's interior holds on an open interval of t (a quadratic's roots for a sphere or a
-    cylinder's side, a linear one for a plane), and the leg is blocked iff those intervals and
-    [0, 1] share a point. A turning arc :math:`X(s) = P + R\sin s\,u + R(1 - \cos s)\,e_2`,
-    :math:`s \in [0, \varphi]`, is cut at every angle where one of the zone's conditions can
-    change (the roots of a sinusoid for a sphere or a plane, of a degree-2 trigonometric
-    polynomial for a cylinder's side, found as polynomial roots on the unit circle); it is
-    blocked iff the midpoint of some piece lies inside the zone.
+    :math:`P + t(Q - P)`, :math:`t \in [0, 1]`, is decided exactly on the input doubles by
+    :mod:`uavplan.model.zone_predicates` (a float filter with a proved error bound, and
+    rational arithmetic in the band it leaves open), and so is a point's being inside
+    (:meth:`Sphere.contains` and its siblings). A turning arc :math:`X(s) = P + R\sin s\,u +
+    R(1 - \cos s)\,e_2`, :math:`s \in [0, \varphi]`, is cut at every angle where one of the
+    zone's conditions can change (the roots of a sinusoid for a sphere or a plane, of a
+    degree-2 trigonometric polynomial for a cylinder's side, found as polynomial roots on the
+    unit circle); it is blocked iff the midpoint of some piece lies inside the zone. The arc's
+    verdict is a floating-point one (trigonometry cannot be decided rationally); the straight
+    part after it is the exact segment test from the arc's own end point.
+    Every number of a zone lies within the accepted coordinates
+    (:data:`~uavplan.model.accepted_input.MAX_COORDINATE`), where the filter's bound holds and
+    no square overflows.
 
 The index
     :class:`ZoneSet` keeps the zones of an instance with a :class:`scipy.spatial.cKDTree` over
