@@ -44,11 +44,12 @@ The exact fallback
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from fractions import Fraction
 
 import numpy as np
 
-__all__ = ["point_in_zone", "segments_boxes", "segments_cylinders", "segments_spheres"]
+__all__ = ["in_ball", "point_in_zone", "segments_boxes", "segments_cylinders", "segments_spheres"]
 
 _U = 2.0**-53
 """The unit roundoff of a double."""
@@ -268,14 +269,28 @@ def point_in_zone(shape: str, point: list[float], z: list[float]) -> bool:
     :func:`segments_spheres` and its siblings read them), exactly."""
     if shape == "box":
         return all(z[k] < point[k] < z[k + 3] for k in range(3))
-    dim = 3 if shape == "sphere" else 2
-    if shape == "cylinder" and not z[3] < point[2] < z[4]:
+    if shape == "sphere":
+        return in_ball(point[0] - z[0], point[1] - z[1], point[2] - z[2], z[3], point, z[:3])
+    if not z[3] < point[2] < z[4]:
         return False
-    r = z[dim]
-    w = [point[k] - z[k] for k in range(dim)]
-    ww = sum(x * x for x in w)
-    g, e = ww - r * r, (2.0 * (dim + 5) * _U) * (ww + r * r) + _ETA
-    if (g < -e or g > e) and max(abs(x) for x in [*point[:dim], *z[: dim + 1]]) <= _SAFE:
-        return g < 0.0
+    return in_ball(point[0] - z[0], point[1] - z[1], 0.0, z[2], point[:2], z[:2])
+
+
+def in_ball(
+    dx: float, dy: float, dz: float, r: float, point: Sequence[float], centre: Sequence[float]
+) -> bool:
+    """Whether ``point`` lies in the open ball of ``centre`` (of as many coordinates) and
+    radius ``r``, given the differences ``point - centre`` as computed (``dz`` 0 for a disc):
+    the filtered sign of ``|point - centre|^2 - r^2`` (k = 6 roundings; underflow adds at
+    most a few ``2**-1075`` whatever the magnitudes, as there are no cofactors), then
+    rationals."""
+    ww = (dx * dx + dy * dy) + dz * dz
+    r2 = r * r
+    g = ww - r2
+    e = (12.0 * _U) * (ww + r2) + _ETA
+    if g < -e:
+        return True
+    if g > e:
+        return False
     f = Fraction
-    return sum((f(point[k]) - f(z[k])) ** 2 for k in range(dim)) < f(r) ** 2
+    return sum((f(a) - f(b)) ** 2 for a, b in zip(point, centre)) < f(r) ** 2

@@ -46,7 +46,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .accepted_input import MAX_COORDINATE
-from .zone_predicates import point_in_zone, segments_boxes, segments_cylinders, segments_spheres
+from .zone_predicates import in_ball, segments_boxes, segments_cylinders, segments_spheres
 
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
@@ -130,8 +130,9 @@ class Sphere:
 
     def contains(self, p: Point) -> bool:
         """Whether point ``p`` lies inside (not on the surface), exactly."""
-        point = [float(p[0]), float(p[1]), float(p[2])]
-        return point_in_zone("sphere", point, [self.x, self.y, self.z, self.radius])
+        x, y, z = float(p[0]), float(p[1]), float(p[2])
+        centre = (self.x, self.y, self.z)
+        return in_ball(x - self.x, y - self.y, z - self.z, self.radius, (x, y, z), centre)
 
     @property
     def extent(self) -> tuple[float, float, float, float, float]:
@@ -172,10 +173,10 @@ class Cylinder:
 
     def contains(self, p: Point) -> bool:
         """Whether point ``p`` lies inside (not on the surface), exactly."""
-        point = [float(p[0]), float(p[1]), float(p[2])]
-        return point_in_zone(
-            "cylinder", point, [self.x, self.y, self.radius, self.bottom, self.top]
-        )
+        x, y, z = float(p[0]), float(p[1]), float(p[2])
+        if not self.bottom < z < self.top:
+            return False
+        return in_ball(x - self.x, y - self.y, 0.0, self.radius, (x, y), (self.x, self.y))
 
     @property
     def extent(self) -> tuple[float, float, float, float, float]:
