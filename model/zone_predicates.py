@@ -141,6 +141,87 @@ def _settle(
     return out
 
 
+def _ball_scalar(p: Sequence[float], q: Sequence[float], c: Sequence[float], r: float) -> int:
+    """:func:`_ball_filter` for one leg on Python floats (a single leg costs no numpy calls):
+    1 enters, 0 misses, -1 undecided."""
+    dim = len(p)
+    if max(abs(x) for x in (*p, *q, *c, r)) > _SAFE:
+        return -1
+    w = [ci - pi for ci, pi in zip(c, p)]
+    v = [ci - qi for ci, qi in zip(c, q)]
+    d = [qi - pi for qi, pi in zip(q, p)]
+    r2 = r * r
+    k_dot = 3 + dim - 1
+    ww, vv = sum(x * x for x in w), sum(x * x for x in v)
+    e = 2.0 * (k_dot + 1) * _U
+    a, b = ww - r2, vv - r2
+    ea, eb = e * (ww + r2) + _ETA, e * (vv + r2) + _ETA
+    if a < -ea or b < -eb:
+        return 1
+    ends_out = a > ea and b > eb
+    e = 2.0 * k_dot * _U
+    wd = sum(x * y for x, y in zip(w, d))
+    vd = sum(x * y for x, y in zip(v, d))
+    wd_e = e * sum(abs(x * y) for x, y in zip(w, d)) + _ETA
+    vd_e = e * sum(abs(x * y) for x, y in zip(v, d)) + _ETA
+    interior = wd > wd_e and vd < -vd_e
+    not_interior = wd < -wd_e or vd > vd_e or not any(d)
+    if dim == 2:
+        pairs = [(w[0] * d[1], w[1] * d[0])]
+    else:
+        pairs = [(w[1] * d[2], w[2] * d[1]), (w[2] * d[0], w[0] * d[2]), (w[0] * d[1], w[1] * d[0])]
+    cross = sum((x - y) * (x - y) for x, y in pairs)
+    cross_m = sum((abs(x) + abs(y)) * (abs(x) + abs(y)) for x, y in pairs)
+    rd = r2 * sum(x * x for x in d)
+    k = max(9 + (0 if dim == 2 else 2), k_dot + 2) + 1
+    g, eg = cross - rd, 2.0 * k * _U * (cross_m + rd) + _ETA
+    if interior and g < -eg:
+        return 1
+    if ends_out and (not_interior or g > eg):
+        return 0
+    return -1
+
+
+def _one_sphere(p: list[float], q: list[float], z: list[float]) -> bool:
+    decided = _ball_scalar(p, q, z[:3], z[3])
+    return sphere_exact(p, q, z) if decided < 0 else bool(decided)
+
+
+def _one_cylinder(p: list[float], q: list[float], z: list[float]) -> bool:
+    bottom, top = z[3], z[4]
+    low, high = min(p[2], q[2]), max(p[2], q[2])
+    if high <= bottom or low >= top:
+        return False
+    decided = _ball_scalar(p[:2], q[:2], z[:2], z[2])
+    if decided == 0 or (decided == 1 and bottom <= low and high <= top):
+        return bool(decided)
+    return cylinder_exact(p, q, z)
+
+
+def _one_box(p: list[float], q: list[float], z: list[float]) -> bool:
+    lo, hi, size = 0.0, 1.0, 0.0
+    for k in range(3):
+        dk = q[k] - p[k]
+        if dk == 0.0:
+            if not z[k] < p[k] < z[k + 3]:
+                return False
+            continue
+        t1, t2 = (z[k] - p[k]) / dk, (z[k + 3] - p[k]) / dk
+        if max(abs(t1), abs(t2), abs(p[k]), abs(q[k]), abs(z[k]), abs(z[k + 3])) > _SAFE:
+            return box_exact(p, q, z)
+        lo, hi = max(lo, min(t1, t2)), min(hi, max(t1, t2))
+        size = max(size, abs(t1), abs(t2))
+    e = 2.0 * (4.0 * _U * size + _ETA)
+    gap = hi - lo
+    if gap > e or gap < -e:
+        return gap > 0.0
+    return box_exact(p, q, z)
+
+
+_FEW = 4
+"""Up to this many legs are tested one by one on Python floats, without numpy's overhead."""
+
+
 # ---------------------------------------------------------------------------------------------
 # Exact predicates on Python floats (every value a Fraction of its double).
 
@@ -217,8 +298,14 @@ def box_exact(p: list[float], q: list[float], z: list[float]) -> bool:
 # Many legs at once: P (m, 3), Q (m, 3), each against the zone of its row.
 
 
+def _rows(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> zip[tuple[list, list, list]]:
+    return zip(p.tolist(), q.tolist(), z.tolist())
+
+
 def segments_spheres(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
     """Straight legs against spheres ``z`` = (m, 4): cx, cy, cz, r."""
+    if p.shape[0] <= _FEW:
+        return np.array([_one_sphere(*r) for r in _rows(p, q, z)], dtype=bool)
     large = _large(p, q, z)
     enters, misses = _ball_filter(p, q, z[:, :3], z[:, 3])
     return _settle(enters & ~large, misses & ~large, sphere_exact, p, q, z)
@@ -226,6 +313,8 @@ def segments_spheres(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
 
 def segments_cylinders(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
     """Straight legs against cylinders ``z`` = (m, 5): cx, cy, r, bottom, top."""
+    if p.shape[0] <= _FEW:
+        return np.array([_one_cylinder(*r) for r in _rows(p, q, z)], dtype=bool)
     large = _large(p, q, z[:, :3])  # the ends are only compared, exactly
     enters, misses = _ball_filter(p[:, :2], q[:, :2], z[:, :2], z[:, 2])
     low, high = np.minimum(p[:, 2], q[:, 2]), np.maximum(p[:, 2], q[:, 2])
@@ -240,6 +329,8 @@ def segments_cylinders(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarra
 def segments_boxes(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
     """Straight legs against boxes ``z`` = (m, 6): xmin, ymin, zmin, xmax, ymax, zmax."""
     m = p.shape[0]
+    if m <= _FEW:
+        return np.array([_one_box(*r) for r in _rows(p, q, z)], dtype=bool)
     d = q - p
     lo, hi = np.zeros(m), np.ones(m)
     size = np.zeros(m)

@@ -36,9 +36,12 @@ EXACT = {"sphere": sphere_exact, "cylinder": cylinder_exact, "box": box_exact}
 
 
 def enters(zone, p, q) -> bool:
-    """The vectorised predicate on one leg, checked against the exact one."""
-    row = np.array([_row(zone)], float)
-    got = bool(TESTS[zone.shape](np.array([p], float), np.array([q], float), row)[0])
+    """The predicate on one leg, alone and among many (the array path), each checked against
+    the exact one."""
+    row = np.array([_row(zone)] * 9, float)
+    many = TESTS[zone.shape](np.array([p] * 9, float), np.array([q] * 9, float), row)
+    got = bool(TESTS[zone.shape](np.array([p], float), np.array([q], float), row[:1])[0])
+    assert many.tolist() == [got] * 9
     assert got == EXACT[zone.shape](list(map(float, p)), list(map(float, q)), list(_row(zone)))
     assert got == bool(ZoneSet((zone,)).blocked(np.array(p, float), np.array(q, float))[0])
     return got
@@ -239,14 +242,20 @@ def test_the_filter_agrees_with_the_rationals_near_every_surface() -> None:
                 ps.append(p), qs.append(q), rows.append(_row(zone))
                 ps.append(q), qs.append(2 * q - p), rows.append(_row(zone))
         p, q, z = np.array(ps), np.array(qs), np.array(rows)
-        got = TESTS[shape](p, q, z)
         want = [EXACT[shape](a.tolist(), b.tolist(), c.tolist()) for a, b, c in zip(p, q, z)]
-        assert got.tolist() == want
+        assert TESTS[shape](p, q, z).tolist() == want  # all at once
+        one = [TESTS[shape](p[i : i + 1], q[i : i + 1], z[i : i + 1])[0] for i in range(len(p))]
+        assert one == want  # one by one, on Python floats
         assert 0 < sum(want) < len(want)
     p, q = rng.uniform(-3.0, 3.0, (2000, 3)), rng.uniform(-3.0, 3.0, (2000, 3))
+    p[::3, 0] = BOX.xmax  # a third start on a face
+    q[::5, 1] = BOX.ymin  # a fifth end on one
     z = np.broadcast_to(np.array(_row(BOX)), (2000, 6))
     want = [box_exact(a.tolist(), b.tolist(), c.tolist()) for a, b, c in zip(p, q, z)]
     assert segments_boxes(p, q, z).tolist() == want
+    assert [
+        segments_boxes(p[i : i + 1], q[i : i + 1], z[i : i + 1])[0] for i in range(2000)
+    ] == want
 
 
 def test_points_on_the_surface_are_not_inside() -> None:
