@@ -102,14 +102,16 @@ def chord_zone(inst: Instance, turning: Turning, kind: str):
 
 
 def grazing_zone(inst: Instance, turning: Turning, kind: str):
-    """A column (``kind`` cylinder) or a sphere (any other) touching, from outside, the
-    straight part of a leg of the optimum at its midpoint."""
+    """A column (``kind`` cylinder) or a sphere (any other) grazing, from outside, the
+    straight part of a leg of the optimum at its midpoint: a micrometre off it, since the
+    zone test is exact and the rounding of this construction would put an exact tangent a
+    hair either side."""
     p, u, q, leg = turned_leg(inst, turning)
     t = arc_points(p, u, leg, turning.radius)[-1]
     m, d = 0.5 * (t + q), q - t
     n = np.array([-d[1], d[0], 0.0]) / math.hypot(d[0], d[1])
     r = 100.0
-    c = m + r * n
+    c = m + (r + 1e-6) * n
     if kind != "cylinder":
         return Sphere(float(c[0]), float(c[1]), float(c[2]), r), (p, u, q)
     return Cylinder(float(c[0]), float(c[1]), r, float(c[2]) - r, float(c[2]) + r), (p, u, q)
