@@ -39,7 +39,8 @@ The exact fallback
     decided again in rational arithmetic: :class:`fractions.Fraction` of a double is exact,
     and the five signs (or the slab ends) are then exact. The float filter decides all but a
     band about :math:`10^{-14}` wide (relative), so the exact path is rare and the vectorised
-    speed is kept.
+    speed is kept. A call with a few legs (the flown-leg test asks for one at a time) runs
+    the same filter, with the same bounds, on Python floats.
 """
 
 from __future__ import annotations

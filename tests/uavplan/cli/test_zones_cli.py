@@ -136,6 +136,9 @@ def test_check_names_the_zone_a_path_enters(run_cli, zoned):
             "top",
         ),
         ('shape = "sphere", x', 'shape = "sphere", colour = 1.0, x', "colour"),
+        ('shape = "sphere", x', 'shape = "sphere", y = 1.0, x', "zone"),  # a duplicate key
+        (", y = ", "e300, y = ", "x"),  # x beyond the accepted coordinates
+        ('# zone = {shape = "box"', '# zone = {shape = "box",', "zone"),  # not TOML
     ],
 )
 def test_a_bad_zone_line_exits_2_naming_file_row_and_field(run_cli, zoned, old, new, field):
