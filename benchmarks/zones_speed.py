@@ -33,6 +33,19 @@ other work:
 
 Label-setting does not slow down: it reads the arcs, and the zones only remove some.
 
+Measured again in one run (``--repeat 5 --baseline fd18d10``, the floating-point zone tests
+before they were exact, :mod:`uavplan.model.zone_predicates`), load about 4: the exact tests
+keep the build's speed, with the same arcs and fronts (no pair of the 169 204 falls in the
+filter's band):
+
+| zones | arcs | tested | arcs_s | base_arcs_s | speedup |
+| --- | --- | --- | --- | --- | --- |
+| 0 | 129 309 | 0 | 0.018 | 0.019 | 1.04 |
+| 10 | 129 245 | 88 | 0.077 | 0.079 | 1.03 |
+| 100 | 128 321 | 1 486 | 0.094 | 0.089 | 0.95 |
+| 1 000 | 117 734 | 16 817 | 0.161 | 0.182 | 1.13 |
+| 10 000 | 52 759 | 169 204 | 0.512 | 0.526 | 1.03 |
+
     .venv/bin/python benchmarks/zones_speed.py [--zones 0 10 100 1000 10000] [--repeat 3]
         [--area-km 200] [--zone-radius 100 500] [--baseline REV] [--csv FILE]
 """
