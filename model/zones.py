@@ -15,14 +15,19 @@ Arithmetic
     This module's arithmetic is the definition of a blocked leg, as
     :mod:`uavplan.model.flown_leg`'s is of a flown length: the checker and every solver call
     these functions, so they decide every leg alike, to the bit. A straight leg
-    :math:`P + t(Q - P)`, :math:`t \in [0, 1]`, is tested in closed form: each condition of
-    the zone's interior holds on an open interval of t (a quadratic's roots for a sphere or a
-    cylinder's side, a linear one for a plane), and the leg is blocked iff those intervals and
-    [0, 1] share a point. A turning arc :math:`X(s) = P + R\sin s\,u + R(1 - \cos s)\,e_2`,
-    :math:`s \in [0, \varphi]`, is cut at every angle where one of the zone's conditions can
-    change (the roots of a sinusoid for a sphere or a plane, of a degree-2 trigonometric
-    polynomial for a cylinder's side, found as polynomial roots on the unit circle); it is
-    blocked iff the midpoint of some piece lies inside the zone.
+    :math:`P + t(Q - P)`, :math:`t \in [0, 1]`, is decided exactly on the input doubles by
+    :mod:`uavplan.model.zone_predicates` (a float filter with a proved error bound, and
+    rational arithmetic in the band it leaves open), and so is a point's being inside
+    (:meth:`Sphere.contains` and its siblings). A turning arc :math:`X(s) = P + R\sin s\,u +
+    R(1 - \cos s)\,e_2`, :math:`s \in [0, \varphi]`, is cut at every angle where one of the
+    zone's conditions can change (the roots of a sinusoid for a sphere or a plane, of a
+    degree-2 trigonometric polynomial for a cylinder's side, found as polynomial roots on the
+    unit circle); it is blocked iff the midpoint of some piece lies inside the zone. The arc's
+    verdict is a floating-point one (trigonometry cannot be decided rationally); the straight
+    part after it is the exact segment test from the arc's own end point.
+    Every number of a zone lies within the accepted coordinates
+    (:data:`~uavplan.model.accepted_input.MAX_COORDINATE`), where the filter's bound holds and
+    no square overflows.
 
 The index
     :class:`ZoneSet` keeps the zones of an instance with a :class:`scipy.spatial.cKDTree` over
@@ -40,7 +45,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .accepted_input import name_issue
+from .accepted_input import MAX_COORDINATE, name_issue
+from .quoting import quote
+from .zone_predicates import in_ball, segments_boxes, segments_cylinders, segments_spheres
 
 if TYPE_CHECKING:
     from scipy.spatial import cKDTree
@@ -64,10 +71,21 @@ SHAPES = ("sphere", "cylinder", "box")
 
 def _finite(name: str, value: object) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"field '{name}': expected a number, got {value!r}")
+        raise ValueError(f"field '{name}': expected a number, got {quote(value)}")
     x = float(value)
     if not math.isfinite(x):
         raise ValueError(f"field '{name}': must be finite, got {x!r}")
+    return _in_range(name, x)
+
+
+def _in_range(name: str, x: float) -> float:
+    """``x`` if within the accepted coordinates: the range every predicate decides exactly
+    and no square of which overflows (:mod:`uavplan.model.zone_predicates`)."""
+    if abs(x) > MAX_COORDINATE:
+        raise ValueError(
+            f"field '{name}': outside the accepted coordinates, -{MAX_COORDINATE:g} to "
+            f"{MAX_COORDINATE:g} m, got {x!r}"
+        )
     return x
 
 
@@ -81,11 +99,11 @@ def _positive(name: str, value: object) -> float:
 def _end(name: str, value: object, infinite: float) -> float:
     """A cylinder's bottom or top: finite, or the infinity on its own side."""
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise ValueError(f"field '{name}': expected a number, got {value!r}")
+        raise ValueError(f"field '{name}': expected a number, got {quote(value)}")
     x = float(value)
     if math.isnan(x) or (math.isinf(x) and x != infinite):
         raise ValueError(f"field '{name}': must be finite or {infinite!r}, got {x!r}")
-    return x
+    return x if math.isinf(x) else _in_range(name, x)
 
 
 def _name(value: object) -> str:
@@ -114,9 +132,10 @@ class Sphere:
         object.__setattr__(self, "name", _name(self.name))
 
     def contains(self, p: Point) -> bool:
-        """Whether point ``p`` lies inside (not on the surface)."""
-        dx, dy, dz = float(p[0]) - self.x, float(p[1]) - self.y, float(p[2]) - self.z
-        return dx * dx + dy * dy + dz * dz < self.radius * self.radius
+        """Whether point ``p`` lies inside (not on the surface), exactly."""
+        x, y, z = float(p[0]), float(p[1]), float(p[2])
+        centre = (self.x, self.y, self.z)
+        return in_ball(x - self.x, y - self.y, z - self.z, self.radius, (x, y, z), centre)
 
     @property
     def extent(self) -> tuple[float, float, float, float, float]:
@@ -156,10 +175,11 @@ class Cylinder:
         object.__setattr__(self, "name", _name(self.name))
 
     def contains(self, p: Point) -> bool:
-        """Whether point ``p`` lies inside (not on the surface)."""
-        dx, dy = float(p[0]) - self.x, float(p[1]) - self.y
-        z = float(p[2])
-        return dx * dx + dy * dy < self.radius * self.radius and self.bottom < z < self.top
+        """Whether point ``p`` lies inside (not on the surface), exactly."""
+        x, y, z = float(p[0]), float(p[1]), float(p[2])
+        if not self.bottom < z < self.top:
+            return False
+        return in_ball(x - self.x, y - self.y, 0.0, self.radius, (x, y), (self.x, self.y))
 
     @property
     def extent(self) -> tuple[float, float, float, float, float]:
@@ -242,10 +262,10 @@ def zone_from_dict(record: dict[str, object]) -> Zone:
         the field.
     """
     if not isinstance(record, dict):
-        raise ValueError(f"field 'zone': expected a table of fields, got {record!r}")
+        raise ValueError(f"field 'zone': expected a table of fields, got {quote(record)}")
     shape = record.get("shape")
     if shape not in _CLASSES:
-        raise ValueError(f"field 'shape': expected one of {', '.join(SHAPES)}, got {shape!r}")
+        raise ValueError(f"field 'shape': expected one of {', '.join(SHAPES)}, got {quote(shape)}")
     cls = _CLASSES[str(shape)]
     names = [f.name for f in fields(cls) if f.init]
     unknown = [k for k in record if k != "shape" and k not in names]
@@ -272,83 +292,13 @@ def zone_to_dict(zone: Zone) -> dict[str, object]:
 
 
 # ---------------------------------------------------------------------------------------------
-# Straight legs, many at once: P (m, 3), Q (m, 3), each tested against the zone of its pair.
-
-_EMPTY = (np.inf, -np.inf)
-
-
-def _quadratic_below(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The open interval of t where ``a t^2 + b t + c < 0`` (``a >= 0``), as ``(lo, hi)``;
-    an empty interval is ``(inf, -inf)``, all of t ``(-inf, inf)``."""
-    disc = b * b - 4.0 * a * c
-    root = np.sqrt(np.where(disc > 0.0, disc, 0.0))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t1 = (-b - root) / (2.0 * a)
-        t2 = (-b + root) / (2.0 * a)
-    proper = (a > 0.0) & (disc > 0.0)
-    flat = a == 0.0  # a vertical leg against a cylinder's side: b is 0 as well
-    lo = np.where(proper, t1, np.where(flat & (c < 0.0), -np.inf, np.inf))
-    hi = np.where(proper, t2, np.where(flat & (c < 0.0), np.inf, -np.inf))
-    return lo, hi
-
-
-def _slab(
-    p: np.ndarray, d: np.ndarray, lo: np.ndarray, hi: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """The open interval of t where ``lo < p + t d < hi``."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t_lo = (lo - p) / d
-        t_hi = (hi - p) / d
-    moving = d != 0.0
-    inside = (lo < p) & (p < hi)
-    first = np.where(moving, np.minimum(t_lo, t_hi), np.where(inside, -np.inf, np.inf))
-    last = np.where(moving, np.maximum(t_lo, t_hi), np.where(inside, np.inf, -np.inf))
-    return first, last
-
-
-def _meets_leg(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """Whether the open interval ``(lo, hi)`` and the closed [0, 1] share a point."""
-    return (lo < hi) & (lo < 1.0) & (hi > 0.0)
-
-
-def _segments_spheres(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Straight legs against spheres ``z`` = (m, 4): cx, cy, cz, r."""
-    d = q - p
-    w = p - z[:, :3]
-    a = (d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2]
-    b = 2.0 * ((w[:, 0] * d[:, 0] + w[:, 1] * d[:, 1]) + w[:, 2] * d[:, 2])
-    c = (w[:, 0] * w[:, 0] + w[:, 1] * w[:, 1]) + w[:, 2] * w[:, 2] - z[:, 3] * z[:, 3]
-    lo, hi = _quadratic_below(a, b, c)
-    return _meets_leg(lo, hi)
-
-
-def _segments_cylinders(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Straight legs against cylinders ``z`` = (m, 5): cx, cy, r, bottom, top."""
-    d = q - p
-    wx, wy = p[:, 0] - z[:, 0], p[:, 1] - z[:, 1]
-    a = d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]
-    b = 2.0 * (wx * d[:, 0] + wy * d[:, 1])
-    c = (wx * wx + wy * wy) - z[:, 2] * z[:, 2]
-    lo, hi = _quadratic_below(a, b, c)
-    z_lo, z_hi = _slab(p[:, 2], d[:, 2], z[:, 3], z[:, 4])
-    return _meets_leg(np.maximum(lo, z_lo), np.minimum(hi, z_hi))
-
-
-def _segments_boxes(p: np.ndarray, q: np.ndarray, z: np.ndarray) -> np.ndarray:
-    """Straight legs against boxes ``z`` = (m, 6): xmin, ymin, zmin, xmax, ymax, zmax."""
-    d = q - p
-    lo = np.full(p.shape[0], -np.inf)
-    hi = np.full(p.shape[0], np.inf)
-    for k in range(3):
-        first, last = _slab(p[:, k], d[:, k], z[:, k], z[:, k + 3])
-        lo, hi = np.maximum(lo, first), np.minimum(hi, last)
-    return _meets_leg(lo, hi)
-
+# Straight legs, many at once: P (m, 3), Q (m, 3), each tested against the zone of its pair,
+# exactly (:mod:`uavplan.model.zone_predicates`).
 
 _SEGMENT_TESTS = {
-    "sphere": _segments_spheres,
-    "cylinder": _segments_cylinders,
-    "box": _segments_boxes,
+    "sphere": segments_spheres,
+    "cylinder": segments_cylinders,
+    "box": segments_boxes,
 }
 
 
@@ -442,11 +392,15 @@ def arc_blocked(
     centre = pv + re2
     cuts = sorted({0.0, angle, *(s for s in _arc_cuts(zone, centre, ru, re2) if 0.0 < s < angle)})
     for s0, s1 in zip(cuts, cuts[1:]):
-        s = 0.5 * (s0 + s1)
-        point = pv + math.sin(s) * ru + (1.0 - math.cos(s)) * re2
-        if zone.contains(point):
+        if zone.contains(_arc_point(pv, ru, re2, 0.5 * (s0 + s1))):
             return True
     return False
+
+
+def _arc_point(p: np.ndarray, ru: np.ndarray, re2: np.ndarray, s: float) -> np.ndarray:
+    """The point at angle ``s`` of the arc from ``p`` (``ru`` = R u, ``re2`` = R e2): the one
+    formula for the pieces' midpoints and for the tangent point the straight part starts at."""
+    return p + math.sin(s) * ru + (1.0 - math.cos(s)) * re2
 
 
 # ---------------------------------------------------------------------------------------------
@@ -505,7 +459,12 @@ class ZoneSet:
         first term where X projects onto the segment, the second beyond an end): a pair is
         kept iff the zone's horizontal disc comes within ``cap`` of the segment's horizontal
         projection and its heights within ``cap`` of the segment's, both widened against
-        rounding. Straight legs (``reach = d``) have ``cap`` about 0. The pairs to test are
+        rounding: every value compared below (a zone's extent, the parameter of the nearest
+        point, its distance, the heights, the tree's distances) is within about ``20 u span``
+        of its exact value (``u = 2**-53``, ``span`` the largest magnitude of every number
+        involved), and ``cap`` is widened by ``1e-7 (1 + span)``, above that by eight orders
+        of magnitude, so no pair the exact test would find blocked is dropped.
+        Straight legs (``reach = d``) have ``cap`` about 0. The pairs to test are
         found with the k-d tree, queried from points along each leg's projection: pieces
         short enough that each piece's ball holds about one zone centre (one piece per leg
         when the zones are sparse), found tree against tree
@@ -522,7 +481,8 @@ class ZoneSet:
         chord = np.sqrt((d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1]) + d[:, 2] * d[:, 2])
         wide = np.maximum(reach * (1.0 + 1e-9) + 1e-9, chord)
         cap = np.maximum(0.5 * np.sqrt(wide * wide - chord * chord), wide - chord)
-        span = np.abs(ext[:, :2]).max() + np.abs(p).max() + np.abs(q).max() + float(wide.max())
+        finite = np.abs(np.where(np.isfinite(ext), ext, 0.0))
+        span = float(finite.max()) + np.abs(p).max() + np.abs(q).max() + float(wide.max())
         cap = cap + 1e-7 * (1.0 + span)  # far above the rounding of the distances below
         legs, zones = self._near(p, d, cap)
         out_l, out_z = [none], [none]
@@ -638,9 +598,7 @@ class ZoneSet:
         else:
             e2 = (np.asarray(leg.centre) - pv) / radius
             uv = np.asarray(u, dtype=float)
-            tangent = (
-                pv + math.sin(leg.angle) * radius * uv + (1.0 - math.cos(leg.angle)) * (radius * e2)
-            )
+            tangent = _arc_point(pv, radius * uv, radius * e2, leg.angle)
         for k in sorted(int(z) for z in near):
             zone = self.zones[k]
             if e2 is not None and arc_blocked(zone, pv, u, e2, radius, leg.angle):
