@@ -34,7 +34,7 @@ other work:
 Label-setting does not slow down: it reads the arcs, and the zones only remove some.
 
 Measured again in one run (``--repeat 5 --baseline fd18d10``, the floating-point zone tests
-before they were exact, :mod:`uavplan.model.zone_predicates`), load about 4: the exact tests
+before they were exact, :mod:`uavplan.model.zones.predicates`), load about 4: the exact tests
 keep the build's speed, with the same arcs and fronts (no pair of the 169 204 falls in the
 filter's band):
 

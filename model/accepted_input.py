@@ -17,7 +17,7 @@ Coordinates, ``|c| <= 1e9`` m
 Zone numbers, ``|x| <= 1e9`` m
     A zone's centre, radius, box bounds and finite column ends lie in the coordinates' range
     (:mod:`uavplan.model.zones`): the exact zone tests' float filter
-    (:mod:`uavplan.model.zone_predicates`) then holds its bound and no square overflows.
+    (:mod:`uavplan.model.zones.predicates`) then holds its bound and no square overflows.
 Turning radius, ``0 < R <= 1e9`` m
     The scale of the coordinates: an arc R·φ is at most 2π·10⁹ m and ``2bR`` at most 7·10¹⁸.
 Limits α1, α2, β1, β2, θ, ``1e-3 <= limit <= 1e6`` units; failure cap ``0 <= cap <= 1e6``

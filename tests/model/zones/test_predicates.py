@@ -1,4 +1,4 @@
-"""The exact leg-zone predicate (model/zone_predicates.py): legs on, from and along each shape's
+"""The exact leg-zone predicate (model/zones/predicates.py): legs on, from and along each shape's
 surface, legs just inside, legs of every scale, and the float filter against the rationals."""
 
 from __future__ import annotations
@@ -10,7 +10,9 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from uavplan.model.zone_predicates import (
+from uavplan.model.zones import Box, Cylinder, Sphere, ZoneSet
+from uavplan.model.zones.index import zone_row
+from uavplan.model.zones.predicates import (
     box_exact,
     cylinder_exact,
     point_in_zone,
@@ -19,7 +21,6 @@ from uavplan.model.zone_predicates import (
     segments_spheres,
     sphere_exact,
 )
-from uavplan.model.zones import Box, Cylinder, Sphere, ZoneSet, _row
 
 QUADRUPLES = [(1, 2, 2, 3), (2, 3, 6, 7), (1, 4, 8, 9), (4, 4, 7, 9), (2, 6, 9, 11),
               (528, 792, 594, 1122), (6, 6, 7, 11), (2, 10, 11, 15)]  # fmt: skip
@@ -38,11 +39,11 @@ EXACT = {"sphere": sphere_exact, "cylinder": cylinder_exact, "box": box_exact}
 def enters(zone, p, q) -> bool:
     """The predicate on one leg, alone and among many (the array path), each checked against
     the exact one."""
-    row = np.array([_row(zone)] * 9, float)
+    row = np.array([zone_row(zone)] * 9, float)
     many = TESTS[zone.shape](np.array([p] * 9, float), np.array([q] * 9, float), row)
     got = bool(TESTS[zone.shape](np.array([p], float), np.array([q], float), row[:1])[0])
     assert many.tolist() == [got] * 9
-    assert got == EXACT[zone.shape](list(map(float, p)), list(map(float, q)), list(_row(zone)))
+    assert got == EXACT[zone.shape](list(map(float, p)), list(map(float, q)), list(zone_row(zone)))
     assert got == bool(ZoneSet((zone,)).blocked(np.array(p, float), np.array(q, float))[0])
     return got
 
@@ -239,8 +240,8 @@ def test_the_filter_agrees_with_the_rationals_near_every_surface() -> None:
             for _ in range(5):
                 p = s + outward(rng, n) * rng.choice([-1.0, 1.0])
                 q = s + rng.integers(-4, 5, size=3) * np.spacing(np.abs(s) + 1.0)
-                ps.append(p), qs.append(q), rows.append(_row(zone))
-                ps.append(q), qs.append(2 * q - p), rows.append(_row(zone))
+                ps.append(p), qs.append(q), rows.append(zone_row(zone))
+                ps.append(q), qs.append(2 * q - p), rows.append(zone_row(zone))
         p, q, z = np.array(ps), np.array(qs), np.array(rows)
         want = [EXACT[shape](a.tolist(), b.tolist(), c.tolist()) for a, b, c in zip(p, q, z)]
         assert TESTS[shape](p, q, z).tolist() == want  # all at once
@@ -250,7 +251,7 @@ def test_the_filter_agrees_with_the_rationals_near_every_surface() -> None:
     p, q = rng.uniform(-3.0, 3.0, (2000, 3)), rng.uniform(-3.0, 3.0, (2000, 3))
     p[::3, 0] = BOX.xmax  # a third start on a face
     q[::5, 1] = BOX.ymin  # a fifth end on one
-    z = np.broadcast_to(np.array(_row(BOX)), (2000, 6))
+    z = np.broadcast_to(np.array(zone_row(BOX)), (2000, 6))
     want = [box_exact(a.tolist(), b.tolist(), c.tolist()) for a, b, c in zip(p, q, z)]
     assert segments_boxes(p, q, z).tolist() == want
     assert [
@@ -266,7 +267,7 @@ def test_points_on_the_surface_are_not_inside() -> None:
             assert not zone.contains(s)
             axis = int(np.flatnonzero(n)[0])
             assert zone.contains(just_inside(s, n, axis))
-    assert not point_in_zone("box", [1.0, 0.0, 0.0], list(_row(BOX)))
+    assert not point_in_zone("box", [1.0, 0.0, 0.0], list(zone_row(BOX)))
 
 
 def test_the_largest_accepted_numbers_give_no_warning() -> None:

@@ -1,4 +1,4 @@
-"""No-fly zones (model/zones.py): the geometry of a blocked leg, the index, validation, the own
+"""No-fly zones (model/zones/): the geometry of a blocked leg, the index, validation, the own
 format and the generator."""
 
 from __future__ import annotations
@@ -13,17 +13,16 @@ from uavplan.model.flown_leg import turn_leg
 from uavplan.model.generator import ZONE_RADIUS, generate
 from uavplan.model.own_format import own_text, parse_own
 from uavplan.model.zones import (
-    _SEGMENT_TESTS,
     Box,
     Cylinder,
     Sphere,
     ZoneSet,
-    _arc_point,
-    _row,
     arc_blocked,
     zone_from_dict,
     zone_to_dict,
 )
+from uavplan.model.zones.arcs import arc_point
+from uavplan.model.zones.index import SEGMENT_TESTS, zone_row
 
 from helpers import E, H, S, V, make_instance
 
@@ -175,8 +174,8 @@ def first_by_loop(zones: tuple, p: np.ndarray, q: np.ndarray) -> np.ndarray:
     out = np.full(p.shape[0], -1, dtype=np.int64)
     for k in range(len(zones) - 1, -1, -1):
         z = zones[k]
-        rows = np.broadcast_to(np.array([_row(z)], float), (p.shape[0], len(_row(z))))
-        hit = _SEGMENT_TESTS[z.shape](p, q, rows)
+        rows = np.broadcast_to(np.array([zone_row(z)], float), (p.shape[0], len(zone_row(z))))
+        hit = SEGMENT_TESTS[z.shape](p, q, rows)
         out[hit] = k
     return out
 
@@ -231,8 +230,8 @@ def test_candidates_cover_every_block() -> None:
     legs, near = ZoneSet(zones).candidates(p, q, d)
     pairs = set(zip(legs.tolist(), near.tolist()))
     for k, z in enumerate(zones):
-        rows = np.broadcast_to(np.array([_row(z)], float), (p.shape[0], len(_row(z))))
-        for leg in np.flatnonzero(_SEGMENT_TESTS[z.shape](p, q, rows)).tolist():
+        rows = np.broadcast_to(np.array([zone_row(z)], float), (p.shape[0], len(zone_row(z))))
+        for leg in np.flatnonzero(SEGMENT_TESTS[z.shape](p, q, rows)).tolist():
             assert (leg, k) in pairs
 
 
@@ -243,12 +242,12 @@ def flown_by_loop(zones: tuple, p, u, q, radius: float) -> int:
         tangent, e2 = np.asarray(p), None
     else:
         e2 = (np.asarray(leg.centre) - p) / radius
-        tangent = _arc_point(p, radius * u, radius * e2, leg.angle)
+        tangent = arc_point(p, radius * u, radius * e2, leg.angle)
     for k, zone in enumerate(zones):
         if e2 is not None and arc_blocked(zone, p, u, e2, radius, leg.angle):
             return k
-        rows = np.array([_row(zone)], float)
-        if _SEGMENT_TESTS[zone.shape](tangent[None, :], np.asarray(q)[None, :], rows)[0]:
+        rows = np.array([zone_row(zone)], float)
+        if SEGMENT_TESTS[zone.shape](tangent[None, :], np.asarray(q)[None, :], rows)[0]:
             return k
     return -1
 
@@ -368,7 +367,7 @@ def test_a_flown_leg_ending_on_a_surface_is_clear(shape: str) -> None:
     leg = turn_leg(tuple(p), tuple(u), tuple(q), 200.0)
     assert leg.manoeuvre == "turn" and leg.arc > 0.0
     e2 = (np.asarray(leg.centre) - p) / 200.0
-    tangent = _arc_point(p, 200.0 * u, 200.0 * e2, leg.angle)
+    tangent = arc_point(p, 200.0 * u, 200.0 * e2, leg.angle)
     for zone, expected in ((touching, -1), (nearer, 0)):
         zones = ZoneSet((zone,))
         assert zones.first_blocking_flown(p, u, q, 200.0, "geometric") == expected
