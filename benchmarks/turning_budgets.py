@@ -60,7 +60,7 @@ ROUTES = {"old": {"budgets": False, "margins": ()}, "new": {}}
 def front_job(name: str, route: str, max_labels: int) -> dict[str, Any]:
     import uavplan
     from uavplan.model import Turning
-    from uavplan.solvers.turning import front as turning_front
+    from uavplan.solvers import turning_front
 
     _, km, seed = name.split(":")
     inst = uavplan.generate(float(km), seed=int(seed))

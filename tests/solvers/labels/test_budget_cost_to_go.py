@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
+from uavplan.solvers import turning_front
 from uavplan.solvers.labels.budget_cost_to_go import BudgetCostToGo
 from uavplan.solvers.labels.cost_to_go import CostToGo
-from uavplan.solvers.turning import front as turning_front
 
 import oracle
 from helpers import random_instance
