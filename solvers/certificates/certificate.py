@@ -149,7 +149,8 @@ def write_certificate(document: Mapping[str, Any], path: str | os.PathLike[str])
 
 
 def read_certificate(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """The certificate in ``path``, every field validated (:func:`check_document`).
+    """The certificate in ``path``, every field validated
+    (:func:`~uavplan.solvers.certificates.certificate.check_document`).
 
     Raises
     ------
