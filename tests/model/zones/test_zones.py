@@ -1,4 +1,4 @@
-"""No-fly zones (model/zones.py): the geometry of a blocked leg, the index, validation, the own
+"""No-fly zones (model/zones/): the geometry of a blocked leg, the index, validation, the own
 format and the generator."""
 
 from __future__ import annotations
@@ -13,16 +13,16 @@ from uavplan.model.flown_leg import turn_leg
 from uavplan.model.generator import ZONE_RADIUS, generate
 from uavplan.model.own_format import own_text, parse_own
 from uavplan.model.zones import (
-    _SEGMENT_TESTS,
     Box,
     Cylinder,
     Sphere,
     ZoneSet,
-    _row,
     arc_blocked,
     zone_from_dict,
     zone_to_dict,
 )
+from uavplan.model.zones.arcs import arc_point
+from uavplan.model.zones.index import SEGMENT_TESTS, zone_row
 
 from helpers import E, H, S, V, make_instance
 
@@ -174,8 +174,8 @@ def first_by_loop(zones: tuple, p: np.ndarray, q: np.ndarray) -> np.ndarray:
     out = np.full(p.shape[0], -1, dtype=np.int64)
     for k in range(len(zones) - 1, -1, -1):
         z = zones[k]
-        rows = np.broadcast_to(np.array([_row(z)], float), (p.shape[0], len(_row(z))))
-        hit = _SEGMENT_TESTS[z.shape](p, q, rows)
+        rows = np.broadcast_to(np.array([zone_row(z)], float), (p.shape[0], len(zone_row(z))))
+        hit = SEGMENT_TESTS[z.shape](p, q, rows)
         out[hit] = k
     return out
 
@@ -230,8 +230,8 @@ def test_candidates_cover_every_block() -> None:
     legs, near = ZoneSet(zones).candidates(p, q, d)
     pairs = set(zip(legs.tolist(), near.tolist()))
     for k, z in enumerate(zones):
-        rows = np.broadcast_to(np.array([_row(z)], float), (p.shape[0], len(_row(z))))
-        for leg in np.flatnonzero(_SEGMENT_TESTS[z.shape](p, q, rows)).tolist():
+        rows = np.broadcast_to(np.array([zone_row(z)], float), (p.shape[0], len(zone_row(z))))
+        for leg in np.flatnonzero(SEGMENT_TESTS[z.shape](p, q, rows)).tolist():
             assert (leg, k) in pairs
 
 
@@ -242,12 +242,12 @@ def flown_by_loop(zones: tuple, p, u, q, radius: float) -> int:
         tangent, e2 = np.asarray(p), None
     else:
         e2 = (np.asarray(leg.centre) - p) / radius
-        tangent = p + math.sin(leg.angle) * radius * u + (1.0 - math.cos(leg.angle)) * radius * e2
+        tangent = arc_point(p, radius * u, radius * e2, leg.angle)
     for k, zone in enumerate(zones):
         if e2 is not None and arc_blocked(zone, p, u, e2, radius, leg.angle):
             return k
-        rows = np.array([_row(zone)], float)
-        if _SEGMENT_TESTS[zone.shape](tangent[None, :], np.asarray(q)[None, :], rows)[0]:
+        rows = np.array([zone_row(zone)], float)
+        if SEGMENT_TESTS[zone.shape](tangent[None, :], np.asarray(q)[None, :], rows)[0]:
             return k
     return -1
 
@@ -350,6 +350,33 @@ def test_arc_grazing_a_sphere_is_allowed() -> None:
     assert not arc_blocked(BALL, p, u, e2, 100.0, 0.0)
 
 
+@pytest.mark.parametrize("shape", ["sphere", "column"])
+def test_a_flown_leg_ending_on_a_surface_is_clear(shape: str) -> None:
+    """A turning leg whose straight part ends exactly on a zone's surface, coming from
+    outside, is clear under the flown test as under the segment test of its straight part;
+    with the zone a hair nearer, so that the end lies inside, both say blocked. A leg from a
+    free heading (flown straight) gets the chord's answer."""
+    p, u, q = np.zeros(3), np.array([0.0, 1.0, 0.0]), np.array([1000.0, 5000.0, 0.0])
+    if shape == "sphere":  # 110² = 20² + 60² + 90²
+        touching, nearer = (
+            Sphere(1020.0, 5060.0, 90.0, 110.0),
+            Sphere(1020.0 - 2**-40, 5060.0, 90.0, 110.0),
+        )
+    else:  # 130² = 50² + 120²
+        touching, nearer = Cylinder(1050.0, 5120.0, 130.0), Cylinder(1050.0 - 2**-40, 5120.0, 130.0)
+    leg = turn_leg(tuple(p), tuple(u), tuple(q), 200.0)
+    assert leg.manoeuvre == "turn" and leg.arc > 0.0
+    e2 = (np.asarray(leg.centre) - p) / 200.0
+    tangent = arc_point(p, 200.0 * u, 200.0 * e2, leg.angle)
+    for zone, expected in ((touching, -1), (nearer, 0)):
+        zones = ZoneSet((zone,))
+        assert zones.first_blocking_flown(p, u, q, 200.0, "geometric") == expected
+        assert zones.first_blocking(tangent, q)[0] == expected
+        assert not arc_blocked(zone, p, u, e2, 200.0, leg.angle)
+        assert zones.first_blocking_flown(p, None, q, 200.0, "geometric") == expected  # chord
+        assert zones.first_blocking(p, q)[0] == expected
+
+
 # ---------------------------------------------------------------------------------------------
 # Validation
 
@@ -422,11 +449,16 @@ def own_lines(zone_line: str) -> str:
         ('{shape = "sphere", x = 10.0, y = 10.0, z = 0.0, radius = 1.0, colour = "red"}', "colour"),
         ('{shape = "sphere", x = 10.0, y = 10.0, z = 0.0}', "radius"),
         ('{shape = "sphere", x = 0.0, y = 0.0, z = 0.0, radius = 1.0}', "zone"),
+        ('{shape = "sphere", x = 1.0, x = 2.0, y = 10.0, z = 0.0, radius = 1.0}', "zone"),
+        ('{shape = "sphere", x = 10.0,', "zone"),
+        ('{shape = "sphere", x = 5e159, y = 0.0, z = 0.0, radius = 1e160}', "x"),
+        ('{shape = "cylinder", x = 10.0, y = 10.0, radius = 1e10}', "radius"),
     ],
 )
 def test_validation_from_a_file(tmp_path, zone_line: str, field: str) -> None:
-    """A bad zone line of an own-format file is one InstanceError line naming the file, the
-    zone's line and the field."""
+    """A bad zone line of an own-format file (a bad value, a duplicate key, bad TOML, a number
+    beyond the accepted coordinates) is one InstanceError line naming the file, the zone's
+    line and the field."""
     path = tmp_path / "bad.csv"
     text = own_lines(zone_line)
     path.write_text(text)
