@@ -48,6 +48,7 @@ from ...model.zones import as_zones, zone_to_dict
 from ..pipeline.task import Task
 from ..result import Result
 from .fields import NOT_RECORDED, overflow, registry_error
+from .schema_walk import check_keywords, conforms
 
 FORMAT = "uavplan-certificate"
 FORMAT_VERSION = 1
@@ -209,7 +210,13 @@ def _zones_valid(document: dict[str, Any], label: str) -> None:
 
 
 def validate(document: object, label: str) -> None:
-    """Refuse a document that breaks the schema, naming the first field that does."""
+    """Refuse a document that breaks the schema, naming the first field that does.
+
+    The walk of :mod:`.schema_walk` decides; only a document it refuses is handed to
+    jsonschema, whose first error (by field) names the field.
+    """
+    if conforms(document, _schema()):
+        return
     errors = sorted(_validator().iter_errors(document), key=lambda e: list(e.absolute_path))
     if errors:
         first = errors[0]
@@ -221,11 +228,17 @@ def validate(document: object, label: str) -> None:
 
 
 @cache
-def _validator() -> Any:
-    import jsonschema  # imported on first use: a solve that writes no certificate needs none
-
+def _schema() -> dict[str, Any]:
     schema = json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
-    return jsonschema.Draft202012Validator(schema)
+    check_keywords(schema)
+    return schema  # type: ignore[no-any-return]
+
+
+@cache
+def _validator() -> Any:
+    import jsonschema  # imported only to name what a refused document breaks
+
+    return jsonschema.Draft202012Validator(_schema())
 
 
 def _no_constant(name: str) -> None:
