@@ -128,12 +128,12 @@ class CheckReport:
         """The per-leg table as a :class:`pandas.DataFrame`."""
         import pandas as pd  # imported on first use: a plain solve needs none
 
-        return pd.DataFrame([asdict(leg) for leg in self.legs], columns=self._columns())
+        return pd.DataFrame([asdict(leg) for leg in self.legs], columns=self.columns())
 
     def text_table(self) -> str:
         """The per-leg table as text, laid out as ``table().to_string(index=False)`` with four
         decimals, without importing pandas (a plain ``check`` needs none)."""
-        columns = self._columns()
+        columns = self.columns()
         rows = [asdict(leg) for leg in self.legs]
         laid_out = []
         for name in columns:
@@ -144,7 +144,8 @@ class CheckReport:
             laid_out.append([c.rjust(width) for c in (name, *cells)])
         return "\n".join(" ".join(line) for line in zip(*laid_out, strict=True))
 
-    def _columns(self) -> list[str]:
+    def columns(self) -> list[str]:
+        """The columns of the per-leg table (:meth:`table`): those of the problem checked."""
         hidden: tuple[str, ...] = () if self.problem == 2 else _TURN_COLUMNS
         if self.problem != 3:
             hidden += _PROBABILITY_COLUMNS
@@ -221,7 +222,7 @@ class CheckReport:
             "corrections": self.corrections,
             "violations": list(self.violations),
             "legs": [
-                {k: v for k, v in asdict(leg).items() if k in self._columns()} for leg in self.legs
+                {k: v for k, v in asdict(leg).items() if k in self.columns()} for leg in self.legs
             ],
         }
         if self.turning is not None:

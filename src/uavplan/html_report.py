@@ -30,12 +30,13 @@ from __future__ import annotations
 
 import html
 import json
+import math
 import os
 from importlib.metadata import version
 from pathlib import Path
 from typing import Any
 
-from .model import Instance
+from .model import CheckReport, Instance
 from .model.accepted_input import visible
 from .model.files import atomic_path, check_target
 from .solvers import Result
@@ -150,8 +151,8 @@ def report_html(
     ValueError
         If ``certificate`` is of another instance (its SHA-256 differs).
     """
+    from .plotting.flown import path_label
     from .plotting.interactive import front_figure, sawtooth_figure, trajectories_3d
-    from .plotting.paths import path_label
 
     rebuilt = certificate is None
     if certificate is None:
@@ -250,12 +251,36 @@ def _figure_blocks(figures: dict[str, Any], labels: list[str], zones: list[str])
 def _leg_tables(reports: list[Any]) -> list[str]:
     parts = ["<h2>Legs of the selected path</h2>"]
     for i, report in enumerate(reports):
-        table = report.table().to_html(
-            index=False, border=0, float_format=lambda x: f"{x:.4f}", na_rep="—"
-        )
+        table = leg_table(report)
         hidden = "" if i == 0 else " hidden"
         parts.append(f'<div class="legs" data-point="{i}"{hidden}>{table}</div>')
     return parts
+
+
+_ESCAPED = str.maketrans({"&": "&amp;", "<": "&lt;", ">": "&gt;"})
+
+
+def leg_table(report: CheckReport) -> str:
+    """The per-leg table of ``report`` in HTML, as ``report.table().to_html(index=False,
+    border=0, float_format=lambda x: f"{x:.4f}", na_rep="—")`` writes it, without pandas
+    (whose import was a third of the report's time): floats to four decimals, NaN as a dash,
+    text escaped as pandas escapes it."""
+    columns = report.columns()
+    lines = ['<table class="dataframe">', "  <thead>", '    <tr style="text-align: right;">']
+    lines += [f"      <th>{name}</th>" for name in columns]
+    lines += ["    </tr>", "  </thead>", "  <tbody>"]
+    for leg in report.legs:
+        lines.append("    <tr>")
+        lines += [f"      <td>{_leg_cell(getattr(leg, name))}</td>" for name in columns]
+        lines.append("    </tr>")
+    lines += ["  </tbody>", "</table>"]
+    return "\n".join(lines)
+
+
+def _leg_cell(value: Any) -> str:
+    if isinstance(value, float):
+        return "—" if math.isnan(value) else f"{value:.4f}"
+    return str(value).translate(_ESCAPED)
 
 
 def _row(name: str, value: Any, code: bool = False) -> str:
@@ -360,4 +385,4 @@ def report(
     return Path(path)
 
 
-__all__ = ["SUFFIX", "report", "report_html"]
+__all__ = ["SUFFIX", "leg_table", "report", "report_html"]

@@ -61,3 +61,11 @@ def test_a_label_solve_from_the_command_line_loads_no_heavy_library(processes):
 )
 def test_the_functions_that_need_a_library_still_load_it(code, module, processes):
     assert module in _loaded(processes, f"import uavplan\n{code}")
+
+
+def test_a_report_loads_neither_matplotlib_nor_pandas_nor_jsonschema(processes, tmp_path):
+    """``uavplan report`` draws with plotly alone, writes its leg tables without pandas, and
+    checks its certificate by the schema walk: jsonschema only names what a refused one breaks."""
+    argv = ["report", "dataset1", "-o", str(tmp_path / "r.html"), "--quiet"]
+    loaded = _loaded(processes, f"import uavplan.cli\nassert uavplan.cli.main({argv!r}) == 0")
+    assert {m.split(".")[0] for m in loaded} == {"plotly"}

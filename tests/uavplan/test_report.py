@@ -341,3 +341,20 @@ def test_the_probe_sees_a_link_made_from_a_name(dataset1, tmp_path, monkeypatch)
     assert seen["links"] == 1 and seen["named"] == 0  # an SVG link: xlink:href, not href
     assert seen["outside"] == ["a xlink:href"]
     assert seen["legend"][0] == "no-fly zone 0 'x'"
+
+
+@pytest.mark.parametrize("problem", [1, 2, 3])
+def test_the_leg_table_is_laid_out_as_pandas_writes_it(dataset1, problem):
+    """The report's per-leg table, written without pandas, is the very HTML of
+    ``table().to_html(...)`` for a feasible path and an infeasible one (whose violations
+    hold markup characters), in each problem's columns."""
+    from uavplan.html_report import leg_table
+
+    paths = ([0, 503, 294, 91, 607, 540, 250, 340, 277, 612], [0, 503, 612], [0, 612])
+    for path in paths:
+        report = uavplan.check(dataset1, path, problem=problem)
+        expected = report.table().to_html(
+            index=False, border=0, float_format=lambda x: f"{x:.4f}", na_rep="—"
+        )
+        assert leg_table(report) == expected, (problem, path)
+    assert any("<" in v or ">" in v for v in uavplan.check(dataset1, [0, 612]).violations)

@@ -29,8 +29,8 @@ import plotly.graph_objects as go
 
 from ..model import CheckReport, Instance, Kind, Parameters
 from ..model.zones import Zone
-from .paths import flown_polyline, path_label, sawtooth
-from .style import EXACT, HORIZONTAL, KIND_COLOURS, KIND_LABELS, SERIES, UNRELIABLE, VERTICAL
+from .flown import flown_polyline, path_label, sawtooth
+from .palette import EXACT, HORIZONTAL, KIND_COLOURS, KIND_LABELS, SERIES, UNRELIABLE, VERTICAL
 from .zones import (
     LEGIBLE,
     ZONE_COLOUR,

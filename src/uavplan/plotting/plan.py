@@ -18,7 +18,7 @@ from matplotlib.patches import Circle, Rectangle
 
 from ..model import CheckReport, Instance, Kind
 from ..model.zones import Box, Zone
-from .paths import flown_polyline, path_label
+from .flown import flown_polyline, path_label
 from .style import EXACT, KIND_COLOURS, KIND_LABELS, SERIES, new_axes, styled
 from .zones import LEGIBLE, ZONE_ALPHA, ZONE_COLOUR, ZONE_GID
 

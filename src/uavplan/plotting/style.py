@@ -20,25 +20,15 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure, SubFigure
 
 from ..model.files import atomic_path
-from ..model.kinds import Kind
-
-KIND_COLOURS = {
-    Kind.VERTICAL: "#1f77b4",
-    Kind.HORIZONTAL: "#ff7f0e",
-    Kind.START: "#2ca02c",
-    Kind.END: "#d62728",
-}
-KIND_LABELS = {
-    Kind.VERTICAL: "vertical correction point",
-    Kind.HORIZONTAL: "horizontal correction point",
-    Kind.START: "A",
-    Kind.END: "B",
-}
-VERTICAL, HORIZONTAL = KIND_COLOURS[Kind.VERTICAL], KIND_COLOURS[Kind.HORIZONTAL]
-UNRELIABLE = "#7f007f"
-EXACT = "#222222"
-#: Colours of successive series (paths, methods) after the exact one.
-SERIES = ("#9467bd", "#8c564b", "#17becf", "#bcbd22", "#e377c2", "#7f7f7f")
+from .palette import (  # noqa: F401  (the style's colours, by their old names too)
+    EXACT,
+    HORIZONTAL,
+    KIND_COLOURS,
+    KIND_LABELS,
+    SERIES,
+    UNRELIABLE,
+    VERTICAL,
+)
 
 #: Figure sizes in inches; saved at ``DPI`` they give the pixel sizes the tests check.
 SIZES = {
