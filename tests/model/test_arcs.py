@@ -1,5 +1,6 @@
-"""Tests of the candidate arcs: the error rule's filter found by the k-d tree, their CSR
-layout, the shortest-path and breadth-first bounds, and the reachability message."""
+"""Tests of the candidate arcs: the error rule's filter over every pair or the k-d tree's, their
+CSR layout, the shortest-path and breadth-first bounds (numpy's or scipy's, the same to the
+bit), and the reachability message."""
 
 import math
 
@@ -7,8 +8,10 @@ import numpy as np
 import pytest
 from scipy.sparse.csgraph import dijkstra
 
-from uavplan.model import Kind, Parameters, leg_lengths, reachability_issue
+from uavplan.model import Kind, Parameters, leg_lengths, load, reachability_issue
+from uavplan.model import arcs as arcs_module
 from uavplan.model.arcs import CandidateArcs
+from uavplan.model.zones import Cylinder, Sphere
 
 from helpers import E, S, V, make_instance, random_instance
 
@@ -31,11 +34,14 @@ def expected_arcs(inst):
     return set(zip(i[keep].tolist(), j[keep].tolist()))
 
 
+@pytest.mark.parametrize("small", [True, False], ids=["all-pairs", "k-d-tree"])
 @pytest.mark.parametrize("seed", [1, 2, 3])
-def test_arcs_equal_a_brute_force_scan(seed):
-    """The k-d tree finds exactly the pairs a full scan keeps, with leg_lengths' lengths."""
+def test_arcs_equal_a_brute_force_scan(seed, small, monkeypatch):
+    """Both routes (every pair measured, or the k-d tree's neighbours) find exactly the pairs a
+    full scan keeps, with leg_lengths' lengths."""
+    monkeypatch.setattr(arcs_module, "SMALL", 1024 if small else 0)
     inst = random_instance(seed, n=60)
-    arcs = inst.arcs
+    arcs = CandidateArcs.build(inst)
     found = set(zip(arcs.tails.tolist(), arcs.heads.tolist()))
     assert found == expected_arcs(inst)
     np.testing.assert_array_equal(
@@ -128,3 +134,42 @@ def test_leg_lengths_is_the_checkers_arithmetic():
     dx, dy, dz = 0.7 - 0.1, -0.5 - 0.2, 0.9 - 0.3
     assert leg_lengths(a, b).tolist() == [math.sqrt(dx * dx + dy * dy + dz * dz), 0.0]
     assert leg_lengths(np.zeros(3), np.array([[3.0, 4.0, 12.0]])).tolist() == [13.0]
+
+
+BOUNDS = ("distance_to_end", "distance_from_start", "corrections_from_start", "corrections_to_end")
+
+
+def _zoned(seed):
+    inst = random_instance(seed, n=80)
+    x, y, _ = inst.coords.mean(axis=0)
+    return inst.with_zones([Sphere(x, y, 0.0, 3000.0), Cylinder(x + 5000.0, y, 2000.0)])
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: load("dataset1"),
+        lambda: load("dataset2"),
+        lambda: random_instance(4, n=200),
+        lambda: random_instance(5, n=30, width=0.05),
+        lambda: _zoned(6),
+    ],
+    ids=["dataset1", "dataset2", "random", "narrow", "zones"],
+)
+def test_the_numpy_route_gives_scipys_arcs_and_bounds_to_the_bit(make, monkeypatch):
+    """Up to SMALL points, the arcs (every pair measured) and the four bounds (relaxed to their
+    fixed point) are the very arrays the k-d tree and scipy's Dijkstra and breadth-first
+    searches give, so every method that reads them answers as before."""
+    inst = make()
+    ours = CandidateArcs.build(inst)
+    assert ours.small
+    monkeypatch.setattr(arcs_module, "SMALL", 0)
+    theirs = CandidateArcs.build(inst)
+    assert not theirs.small
+    for name in ("indptr", "heads", "lengths", "tails"):
+        np.testing.assert_array_equal(getattr(ours, name), getattr(theirs, name), name)
+    monkeypatch.setattr(arcs_module, "SMALL", 1024)
+    mine = {name: getattr(ours, name) for name in BOUNDS}
+    monkeypatch.setattr(arcs_module, "SMALL", 0)
+    for name in BOUNDS:
+        np.testing.assert_array_equal(mine[name], getattr(theirs, name), name)
