@@ -52,6 +52,17 @@ def test_a_label_solve_from_the_command_line_loads_no_heavy_library(processes):
     assert _loaded(processes, code) == set()
 
 
+def test_a_label_solve_of_a_small_instance_loads_no_scipy(processes):
+    """Up to ``SMALL`` points the arcs and their bounds are numpy's alone (``model.arcs``), so
+    solving data set 1 from the command line imports no scipy module."""
+    code = "import uavplan.cli\nassert uavplan.cli.main(['solve', 'dataset1', '--quiet']) == 0"
+    probe = f"{code}\nimport json, sys\nprint(json.dumps(sorted(sys.modules)))"
+    out = processes.run(
+        [sys.executable, "-c", probe], check=True, capture_output=True, text=True
+    ).stdout
+    assert not [m for m in json.loads(out.splitlines()[-1]) if m.split(".")[0] == "scipy"]
+
+
 @pytest.mark.parametrize(
     ("code", "module"),
     [

@@ -6,25 +6,16 @@ Imported by :func:`uavplan.cli.main` once its start-up signal handlers are insta
 
 from __future__ import annotations
 
+import argparse
 import contextlib
+import importlib
 import os
 import sys
+from collections.abc import Callable
 from typing import NoReturn
 
 from ..model.files import OutputError, refuse_overlap
 from ..solvers.interrupt import abandoned
-from . import (
-    bench_command,
-    check_command,
-    compare_command,
-    convert_command,
-    export_command,
-    generate_command,
-    library_command,
-    report_command,
-    solve_command,
-    verify_command,
-)
 from .failures import (
     STDOUT,
     Signals,
@@ -39,17 +30,30 @@ from .failures import (
 from .parser import build_parser, declared_files, joined_values, refuse_out_of_range
 from .usage import UsageError
 
+
+def _on_first_use(module: str) -> Callable[[argparse.Namespace], int]:
+    """The ``run`` of ``uavplan.cli.<module>``, imported when its command runs: a command
+    loads its own module's libraries and nobody else's."""
+
+    def run(args: argparse.Namespace) -> int:
+        command = importlib.import_module(f".{module}", __package__)
+        return int(command.run(args))
+
+    run.__name__ = run.__qualname__ = f"{module}.run"
+    return run
+
+
 COMMANDS = {
-    "solve": solve_command.run,
-    "compare": compare_command.run,
-    "check": check_command.run,
-    "convert": convert_command.run,
-    "generate": generate_command.run,
-    "export-model": export_command.run,
-    "bench": bench_command.run,
-    "library": library_command.run,
-    "verify": verify_command.run,
-    "report": report_command.run,
+    "solve": _on_first_use("solve_command"),
+    "compare": _on_first_use("compare_command"),
+    "check": _on_first_use("check_command"),
+    "convert": _on_first_use("convert_command"),
+    "generate": _on_first_use("generate_command"),
+    "export-model": _on_first_use("export_command"),
+    "bench": _on_first_use("bench_command"),
+    "library": _on_first_use("library_command"),
+    "verify": _on_first_use("verify_command"),
+    "report": _on_first_use("report_command"),
 }
 """Subcommand -> the function that runs it and returns the exit code."""
 
