@@ -97,7 +97,7 @@ class LayerArcs:
         self.to_end[arcs.tails[into_end]] = arcs.lengths[into_end]
         self.correction = ~into_end
         self.vlim, self.hlim = rule.v_limit[heads], rule.h_limit[heads]
-        self.head_lb, self.head_needed = self.lb[heads], self.needed[heads]
+        self.head_lb = self.lb[heads]
         self.head_vertical = self.vertical[heads]
         self.node_bit = np.zeros(n, dtype=np.uint64)
         for b, row in enumerate(critical):
@@ -207,10 +207,13 @@ def extend(
         ok &= (t.head_bit[arc] & layer.mask[src]) == 0
     if bound is not None:
         k, known, cap = bound
-        q = k + t.head_needed[arc]
-        keep = ok & (Lp + t.head_lb[arc] < known(q) + BOUND_TOL)
+        # U(q) + tol per head point, gathered: the same doubles as per arc, at the cost of
+        # n look-ups instead of one per extension.
+        q = k + t.needed
+        head = heads[arc]
+        keep = ok & (Lp + t.head_lb[arc] < (known(q) + BOUND_TOL)[head])
         if cap is not None:
-            keep &= q <= cap
+            keep &= (q <= cap)[head]
         stats.bound_pruned += int(np.count_nonzero(ok)) - int(np.count_nonzero(keep))
         ok = keep
     idx = np.flatnonzero(ok)
