@@ -65,11 +65,11 @@ if name.startswith("generated:"):
     inst = generate(area_km=float(name.split(":")[1]), seed=int(name.split(":")[2]))
 else:
     inst = uavplan.load(name)
-began = time.perf_counter()
+began, cpu = time.perf_counter(), time.process_time()
 res = uavplan.solve(inst, method, objective, problem=3, time_limit=float(limit))
-took = time.perf_counter() - began
+took, cpu = time.perf_counter() - began, time.process_time() - cpu
 points = [(p.corrections, str(p.report.exact_probability), p.length) for p in res.front]
-print(json.dumps({"runtime_s": took, "status": res.status.value, "points": points,
+print(json.dumps({"runtime_s": took, "cpu_s": cpu, "status": res.status.value, "points": points,
                   "where": uavplan.__file__}))
 """
 
@@ -128,10 +128,14 @@ def main() -> None:
                     "old method": old_method,
                     "old status": old["status"],
                     "old_s": old["runtime_s"],
+                    "old_cpu_s": old["cpu_s"],
                     "new method": new_method,
                     "new status": new["status"],
                     "new_s": new["runtime_s"],
+                    "new_cpu_s": new["cpu_s"],
                     "old/new": old["runtime_s"] / new["runtime_s"],
+                    "old/new cpu": old["cpu_s"] / new["cpu_s"],
+                    "load": os.getloadavg()[0],
                     "points": len(new["points"]),
                     "same front": _same(old["points"], new["points"]),
                 }

@@ -1,28 +1,40 @@
-"""How long the command line takes as a whole process, and what its imports cost.
+"""How long the command line takes as a whole process, old and new in one run, and what its
+imports cost.
 
-Each command runs ``--repeat`` times as a new process (the ``uavplan`` console script beside
-this interpreter, or ``python -m uavplan`` without one); the table gives the best and the median
-wall time. The baseline is the same command with the libraries the command line once imported
-at start-up imported first (:data:`EAGER`: pandas, highspy, scipy's k-d tree and shortest
-paths), measured in the same run, and ``eager / lazy`` is the ratio of the best times. Then
-``python -X importtime -c "import uavplan.cli"`` runs as many times, and the table gives the
-best cumulative import time of the heaviest modules, or "not imported" for those the command
-line leaves to first use:
+Each command runs ``--repeat`` times as a new process, ``python -m uavplan ...``, with the
+package of the working tree (new) and with the package at ``--baseline`` (old, a git revision
+unpacked with ``git archive`` and put first on ``PYTHONPATH``), one after the other, after one
+discarded run of each (which also writes the old tree's bytecode); the table gives the best
+and the median wall time and the best CPU time (user + system) of each, and ``old / new``, the
+ratio of the best wall times. ``uavplan report`` writes its page, and ``verify`` reads a
+certificate that ``solve --certificate`` wrote, into a temporary folder. Then ``python -X
+importtime -m uavplan solve dataset1 --quiet`` runs as many times, and the table gives the
+best cumulative import time of the heaviest modules in that solve (new code), or "not
+imported" for those it leaves alone:
 
-    .venv/bin/python benchmarks/startup.py [--repeat 5] [--csv FILE]
+    .venv/bin/python benchmarks/startup.py [--repeat 5] [--baseline REV] [--csv FILE]
+
+The machine is shared: the load average is printed with the table, and only the ratios of one
+run carry over.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
 import pandas as pd
-from common import report
+from common import package_at, report
+
+BASELINE = "8bea2b1"
+"""The last revision before the start-up, report and certificate work measured here."""
 
 PATH = "0,503,294,91,607,540,250,340,277,612"
 """Data set 1's fewest-corrections path, for ``check``."""
@@ -31,8 +43,15 @@ COMMANDS = {
     "uavplan --version": ["--version"],
     "uavplan solve dataset1 --quiet": ["solve", "dataset1", "--quiet"],
     f"uavplan check dataset1 --path {PATH}": ["check", "dataset1", "--path", PATH],
-}
-"""What the table calls each command -> its arguments."""
+    "uavplan solve dataset1 --certificate C --quiet": [
+        "solve", "dataset1", "--certificate", "{tmp}/c.json", "--quiet",
+    ],
+    "uavplan verify C": ["verify", "{tmp}/c.json"],
+    "uavplan report dataset1 -o R --quiet": [
+        "report", "dataset1", "-o", "{tmp}/r.html", "--quiet",
+    ],
+}  # fmt: skip
+"""What the table calls each command -> its arguments (``{tmp}``: the temporary folder)."""
 
 MODULES = (
     "numpy",
@@ -46,45 +65,48 @@ MODULES = (
     "ortools",
     "cvxpy",
     "jsonschema",
-    "uavplan",
-    "uavplan.cli",
+    "uavplan.cli.program",
+    "uavplan.model",
+    "uavplan.solvers",
 )
 """The modules whose import the table shows (cumulative: with everything they import)."""
 
 
-EAGER = ("pandas", "highspy", "scipy.spatial", "scipy.sparse.csgraph")
-"""What ``import uavplan`` loaded before each waited for first use: the baseline's imports."""
+def _env(pythonpath: Path | None) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    if pythonpath is not None:
+        env["PYTHONPATH"] = str(pythonpath)
+    return env
 
 
-def _eager(argv: list[str]) -> list[str]:
-    """The command ``argv`` with :data:`EAGER` imported first."""
-    code = f"import sys, {', '.join(EAGER)}\nfrom uavplan.cli import main\nsys.exit(main({argv!r}))"
-    return [sys.executable, "-c", code]
+def _cpu() -> float:
+    used = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return used.ru_utime + used.ru_stime
 
 
-def _uavplan() -> list[str]:
-    script = Path(sys.executable).with_name("uavplan")
-    return [str(script)] if script.exists() else [sys.executable, "-m", "uavplan"]
-
-
-def _wall(argv: list[str], repeat: int) -> list[float]:
-    times = []
-    for _ in range(repeat):
-        began = time.perf_counter()
-        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
-        times.append(time.perf_counter() - began)
-    return times
+def _runs(argv: list[str], env: dict[str, str], repeat: int) -> tuple[list[float], list[float]]:
+    """Wall and CPU times (s) of ``repeat`` runs, after one discarded run."""
+    walls, cpus = [], []
+    for i in range(repeat + 1):
+        cpu, began = _cpu(), time.perf_counter()
+        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, env=env)
+        if i:
+            walls.append(time.perf_counter() - began)
+            cpus.append(_cpu() - cpu)
+    return walls, cpus
 
 
 def _import_times(repeat: int) -> dict[str, float]:
-    """Each module's best cumulative import time (s) over ``repeat`` fresh interpreters."""
+    """Each module's best cumulative import time (s) in ``repeat`` solves of data set 1."""
     best: dict[str, float] = {}
+    argv = [sys.executable, "-X", "importtime", "-m", "uavplan", "solve", "dataset1", "--quiet"]
     for _ in range(repeat):
         err = subprocess.run(
-            [sys.executable, "-X", "importtime", "-c", "import uavplan.cli"],
+            argv,
             check=True,
             capture_output=True,
             text=True,
+            env=_env(None),
         ).stderr
         for line in err.splitlines():
             if not line.startswith("import time:") or "cumulative" in line:
@@ -99,38 +121,46 @@ def _import_times(repeat: int) -> dict[str, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5, help="runs of each (default 5)")
+    parser.add_argument("--baseline", default=BASELINE, help="git revision of the old code")
     parser.add_argument("--csv", help="also write the table to this CSV file")
     args = parser.parse_args()
-    uavplan = _uavplan()
-    runs = {label: (uavplan + argv, _eager(argv)) for label, argv in COMMANDS.items()}
-    runs['python -c "import uavplan"'] = (
-        [sys.executable, "-c", "import uavplan"],
-        [sys.executable, "-c", f"import {', '.join(EAGER)}, uavplan"],
-    )
     rows = []
-    for label, (argv, eager) in runs.items():
-        times, baseline = _wall(argv, args.repeat), _wall(eager, args.repeat)
-        rows.append(
-            {
-                "measured": label,
-                "what": "whole process",
-                "best_s": min(times),
-                "median_s": statistics.median(times),
-                "eager_best_s": min(baseline),
-                "eager / lazy": min(baseline) / min(times),
-            }
-        )
+    load = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory() as tmp:
+        (Path(tmp) / "old").mkdir()
+        old_pkg = package_at(args.baseline, Path(tmp) / "old")
+        for label, argv in COMMANDS.items():
+            argv = [a.format(tmp=tmp) for a in argv]
+            command = [sys.executable, "-m", "uavplan", *argv]
+            old_wall, old_cpu = _runs(command, _env(old_pkg), args.repeat)
+            new_wall, new_cpu = _runs(command, _env(None), args.repeat)
+            rows.append(
+                {
+                    "measured": label,
+                    "old_best_s": min(old_wall),
+                    "old_median_s": statistics.median(old_wall),
+                    "old_cpu_s": min(old_cpu),
+                    "new_best_s": min(new_wall),
+                    "new_median_s": statistics.median(new_wall),
+                    "new_cpu_s": min(new_cpu),
+                    "old / new": min(old_wall) / min(new_wall),
+                }
+            )
+            print(rows[-1], flush=True)
     imported = _import_times(args.repeat)
     for name in MODULES:
         rows.append(
             {
-                "measured": f"import {name}",
-                "what": "in import uavplan.cli" if name in imported else "not imported",
-                "best_s": imported.get(name, float("nan")),
-                "median_s": float("nan"),
+                "measured": f"import {name}"
+                + ("" if name in imported else " (not imported by solve dataset1)"),
+                "new_best_s": imported.get(name, float("nan")),
             }
         )
-    print(f"best and median of {args.repeat} runs each; imports: cumulative, best of {args.repeat}")
+    print(
+        f"old: {args.baseline}; best and median of {args.repeat} runs each; imports: "
+        f"cumulative, best of {args.repeat}; load average {load:.2f} at the start, "
+        f"{os.getloadavg()[0]:.2f} at the end"
+    )
     report(pd.DataFrame(rows), args.csv)
 
 
