@@ -173,25 +173,31 @@ def _survivors_3d(
     (``r`` increasing, ``s`` decreasing), so the test is one bisection.
     """
     order = np.lexsort((~old, s, r, L, mask, node))
+    sorted_node, sorted_mask = node[order], mask[order]
+    first = np.empty(order.size, dtype=bool)
+    first[:1] = True
+    first[1:] = (sorted_node[1:] != sorted_node[:-1]) | (sorted_mask[1:] != sorted_mask[:-1])
+    starts = np.flatnonzero(first)
+    ends = np.append(starts[1:], order.size)
+    # The first entry of a group has nothing before it: kept, and alone it needs no staircase.
+    kept = starts.tolist()
+    rl, sl = r[order].tolist(), s[order].tolist()
+    wide = ends - starts > 1
+    for a, b in zip(starts[wide].tolist(), ends[wide].tolist()):
+        rs, ss = [rl[a]], [sl[a]]
+        for k in range(a + 1, b):
+            ri, si = rl[k], sl[k]
+            at = bisect.bisect_right(rs, ri) - 1
+            if at >= 0 and ss[at] <= si:
+                continue
+            kept.append(k)
+            lo = bisect.bisect_left(rs, ri)
+            hi = lo
+            while hi < len(rs) and ss[hi] >= si:
+                hi += 1
+            rs[lo:hi], ss[lo:hi] = [ri], [si]
     keep = np.zeros(node.size, dtype=bool)
-    stairs: dict[tuple[int, int], tuple[list[float], list[float]]] = {}
-    for i, j, m, ri, si in zip(
-        order.tolist(),
-        node[order].tolist(),
-        mask[order].tolist(),
-        r[order].tolist(),
-        s[order].tolist(),
-    ):
-        rs, ss = stairs.setdefault((j, m), ([], []))
-        at = bisect.bisect_right(rs, ri) - 1
-        if at >= 0 and ss[at] <= si:
-            continue
-        keep[i] = True
-        lo = bisect.bisect_left(rs, ri)
-        hi = lo
-        while hi < len(rs) and ss[hi] >= si:
-            hi += 1
-        rs[lo:hi], ss[lo:hi] = [ri], [si]
+    keep[order[kept]] = True
     return keep
 
 
