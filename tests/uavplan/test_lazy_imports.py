@@ -52,6 +52,17 @@ def test_a_label_solve_from_the_command_line_loads_no_heavy_library(processes):
     assert _loaded(processes, code) == set()
 
 
+def test_a_label_solve_of_a_small_instance_loads_no_scipy(processes):
+    """Up to ``SMALL`` points the arcs and their bounds are numpy's alone (``model.arcs``), so
+    solving data set 1 from the command line imports no scipy module."""
+    code = "import uavplan.cli\nassert uavplan.cli.main(['solve', 'dataset1', '--quiet']) == 0"
+    probe = f"{code}\nimport json, sys\nprint(json.dumps(sorted(sys.modules)))"
+    out = processes.run(
+        [sys.executable, "-c", probe], check=True, capture_output=True, text=True
+    ).stdout
+    assert not [m for m in json.loads(out.splitlines()[-1]) if m.split(".")[0] == "scipy"]
+
+
 @pytest.mark.parametrize(
     ("code", "module"),
     [
@@ -61,3 +72,11 @@ def test_a_label_solve_from_the_command_line_loads_no_heavy_library(processes):
 )
 def test_the_functions_that_need_a_library_still_load_it(code, module, processes):
     assert module in _loaded(processes, f"import uavplan\n{code}")
+
+
+def test_a_report_loads_neither_matplotlib_nor_pandas_nor_jsonschema(processes, tmp_path):
+    """``uavplan report`` draws with plotly alone, writes its leg tables without pandas, and
+    checks its certificate by the schema walk: jsonschema only names what a refused one breaks."""
+    argv = ["report", "dataset1", "-o", str(tmp_path / "r.html"), "--quiet"]
+    loaded = _loaded(processes, f"import uavplan.cli\nassert uavplan.cli.main({argv!r}) == 0")
+    assert {m.split(".")[0] for m in loaded} == {"plotly"}
