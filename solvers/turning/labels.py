@@ -190,46 +190,104 @@ def turning_front(
     deadline = began + (math.inf if time_limit is None else time_limit)
     stats = TurningStats()
     relax_instance = relaxation_of(instance, turning)
-    relaxation = label_front(relax_instance, max_corrections=max_corrections, time_limit=time_limit)
-    stats.relaxation_seconds = time.perf_counter() - began
-    relax = [(k, length) for k, length, _ in relaxation.points]
-    if not relaxation.complete:
-        return TurningFront(
-            [], Stop.TIME_LIMIT, relax, stats, "time limit reached in the relaxation"
-        )
-    if not relax:
-        return TurningFront([], Stop.COMPLETE, relax, stats, no_straight_path(max_corrections))
-    relaxed = Relaxation(relax)
+    relaxation, early = _relaxation(relax_instance, max_corrections, time_limit, stats, began)
+    if early is not None:
+        return early
+    relaxed = Relaxation([(k, length) for k, length, _ in relaxation])
     flight = Flight(instance, turning)
-    known = _seed(instance, turning, flight, upper_bounds, relaxation.points)
+    beam = None if beam_width is None else Limits(max_corrections, beam_width, deadline, math.inf)
+    known = _upper_bounds(
+        instance, turning, flight, relaxation, relaxed, upper_bounds, margins,
+        max_corrections, beam, stats,
+    )  # fmt: skip
+    if cost_to_go:
+        _bounds(relax_instance, flight, known, relaxed.fewest, budgets, stats)
+    return _search(
+        flight, known, relaxed, Limits(max_corrections, None, deadline, max_labels), stats
+    )
+
+
+def _relaxation(
+    relax_instance: Instance,
+    max_corrections: int | None,
+    time_limit: float | None,
+    stats: TurningStats,
+    began: float,
+) -> tuple[list[Point], TurningFront | None]:
+    """The Problem 1 front of the relaxation, and the answer when it already decides one (a
+    time limit reached in it, or no path even flown straight)."""
+    front = label_front(relax_instance, max_corrections=max_corrections, time_limit=time_limit)
+    stats.relaxation_seconds = time.perf_counter() - began
+    relax = [(k, length) for k, length, _ in front.points]
+    if not front.complete:
+        why = "time limit reached in the relaxation"
+        return front.points, TurningFront([], Stop.TIME_LIMIT, relax, stats, why)
+    if not relax:
+        why = no_straight_path(max_corrections)
+        return front.points, TurningFront([], Stop.COMPLETE, relax, stats, why)
+    return front.points, None
+
+
+def _upper_bounds(
+    instance: Instance,
+    turning: Turning,
+    flight: Flight,
+    relaxation: list[Point],
+    relaxed: Relaxation,
+    upper_bounds: Sequence[Sequence[int]],
+    margins: Sequence[float],
+    max_corrections: int | None,
+    beam: Limits | None,
+    stats: TurningStats,
+) -> KnownPaths:
+    """The paths known before the exact search (module docstring, *Upper bounds*): the given
+    ones, the relaxation's front flown, the margin fronts flown, and the beam search's
+    (``beam``: its limits, ``None`` to skip it)."""
+    known = _seed(instance, turning, flight, upper_bounds, relaxation)
+    relax_instance = relaxation_of(instance, turning)
     if margins:
         t0 = time.perf_counter()
-        _margin_paths(relax_instance, flight, known, margins, relaxation.points)
+        _margin_paths(relax_instance, flight, known, margins, relaxation)
         if relax_instance is not instance:
             _around_zones(instance, flight, known, margins, max_corrections)
         stats.margin_seconds = time.perf_counter() - t0
-    if beam_width is not None:
+    if beam is not None:
         t0 = time.perf_counter()
-        limits = Limits(max_corrections, beam_width, deadline, math.inf)
-        Enumeration(flight, known, relaxed, limits, TurningStats()).run()
+        Enumeration(flight, known, relaxed, beam, TurningStats()).run()
         stats.beam_seconds = time.perf_counter() - t0
     stats.upper_bound_paths = len(known.points)
-    if cost_to_go:
-        if budgets:
-            _budget_cost_to_go(relax_instance, flight, known, relaxed.fewest, stats)
-        if flight.cost_to_go is None:
-            _cost_to_go(relax_instance, flight, float(known(relaxed.fewest)), stats)
+    return known
+
+
+def _bounds(
+    relax_instance: Instance,
+    flight: Flight,
+    known: KnownPaths,
+    fewest: int,
+    budgets: bool,
+    stats: TurningStats,
+) -> None:
+    """Give the flight its cost-to-go bounds: per correction budget if ``budgets``, and G and
+    C from the plain cost to go when the budget table did not give them."""
+    if budgets:
+        _budget_cost_to_go(relax_instance, flight, known, fewest, stats)
+    if flight.cost_to_go is None:
+        _cost_to_go(relax_instance, flight, float(known(fewest)), stats)
+
+
+def _search(
+    flight: Flight, known: KnownPaths, relaxed: Relaxation, limits: Limits, stats: TurningStats
+) -> TurningFront:
+    """The exact enumeration, and the front of its arrivals and the known paths."""
     t0 = time.perf_counter()
-    run = Enumeration(
-        flight, known, relaxed, Limits(max_corrections, None, deadline, max_labels), stats
-    )
+    run = Enumeration(flight, known, relaxed, limits, stats)
     stop, why = run.run()
     stats.search_seconds = time.perf_counter() - t0
     points = [
         TurningPoint(k, length, rows, relaxed(k), stats.sequences_upto(k))
         for k, length, rows in pareto_points(run.arrivals + known.points)
     ]
-    return TurningFront(points, stop, relax, stats, why)
+    return TurningFront(points, stop, relaxed.front, stats, why)
 
 
 def _cost_to_go(instance: Instance, flight: Flight, cutoff: float, stats: TurningStats) -> None:
