@@ -76,8 +76,9 @@ No-fly zones
     The relaxation is Problem 1 on :func:`~uavplan.solvers.turning.zones.relaxation_of`:
     under the geometric model the points with only the zones' cores for zones, whose
     candidate arcs keep the legs with chords through a zone (a flown leg may curve around
-    such a zone) and leave out only those that every flight enters, under the paper's model
-    the instance itself. Every bound above (:math:`\ell`, c, G, C,
+    such a zone) and leave out only those that every flight enters (through a core or a
+    tapered core, or a first leg from a free heading through a zone), under the paper's
+    model the instance itself. Every bound above (:math:`\ell`, c, G, C,
     :math:`G_c`, :math:`L_1^*`) is computed there, so each stays a bound: a path that flies
     clear of the zones is a sequence of that relaxation, no shorter flown than its chords,
     whose prefixes and completions are the relaxation's too, and the proof above goes through

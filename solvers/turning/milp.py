@@ -11,7 +11,13 @@ Enumeration
     the bounds of :meth:`MilpData.removable`). Each solution is a sequence: it is flown under
     turning by the *checker* (:func:`uavplan.model.check` with ``problem=2``), counted as
     examined, and removed for good by the no-good cut :math:`\sum_{(i,j) \in S} x_{ij} \le
-    |S| - 1` over its arcs S (no other path uses all of them, so exactly that path goes). A
+    |S| - 1` over the arcs S of its *flown prefix*: the sequence up to the head of its first
+    leg that breaks a rule (enters a zone, cannot be flown, or arrives beyond a limit), the
+    whole sequence when none does. S is a chain from A, and each point is left at most once,
+    so a solution uses every arc of S iff its path starts with that prefix: exactly the
+    sequences with that prefix go. Each leg is flown from the heading the legs before it
+    leave and arrives with the errors they leave, so a prefix that breaks a rule breaks it in
+    every sequence it starts, and none of them flies. A
     solution feasible under turning updates the upper bounds, which may lower ``limit``. The
     loop ends when the MILP is infeasible: every sequence within the cut has then been
     examined. (A solve stopped by the time limit still yields a sequence to examine; only the
@@ -20,7 +26,8 @@ Enumeration
 Driver
     1. The Problem 1 front by :func:`~uavplan.solvers.milp.drivers.milp_front`: the lower bound
        :math:`L_1^*(k)` of every budget and the fewest corrections :math:`k_1`. Its paths are
-       examined first (and cut).
+       examined first (and cut); with zones, so are those of the Problem 1 front *with* the
+       zones (chords clear of them), by the same driver: upper bounds only, each checked.
     2. For :math:`k = k_1, k_1 + 1, \dots`: ``enumerate(k, U(k))``, with :math:`U(k)` the
        shortest known flown length with at most k corrections (infinite while none is known:
        then every Problem 1 sequence with at most k corrections is examined). Afterwards
@@ -45,8 +52,19 @@ No-fly zones
     the instance with its zones, which rejects a flown leg that enters one; the sequence is
     examined and cut like any other that does not fly.
 
+What this route relies on
+    The relaxation (:func:`~uavplan.solvers.turning.zones.relaxation_of`, shared with the
+    label route: its cores and tapered cores leave out only arcs every flight enters), the
+    MILP model and its backend, and the checker. Nothing the label route computes: its
+    search, bounds and cost to go are not used, and the upper bounds here are its own MILP's
+    paths, each flown by the checker.
+
 Cost
-    One MILP solve per sequence examined, plus one proving solve per budget. The band between
+    One MILP solve per sequence examined, plus one proving solve per budget. A prefix cut
+    removes every sequence that starts with the broken prefix at once, where a cut of the
+    whole sequence removed one. On ``generate --area-km 35 --zones 200 --zone-radius 100 400
+    --seed 839`` the enumeration went from over 300 s unfinished (175 solves) to 5 sequences
+    in under a second, with the tapered cores of the relaxation. The band between
     the Problem 1 and Problem 2 optima is narrow in the geometric model (tens of metres on
     the reference data), so few sequences fall in it. The paper's turning model inflates
     every leg, the band becomes thousands of kilometres of sequences wide, and this route
@@ -147,7 +165,7 @@ class _Enumeration:
         self.examined.append(report.corrections)
         if report.feasible:
             self.known.add(report.corrections, report.length, rows)
-        self.backend.add_no_good(self.data.arc_columns(relaxed, rows))
+        self.backend.add_no_good(self.data.arc_columns(relaxed, rows[: _flown_prefix(report)]))
         return report
 
     def run(self, cap: float, limit: Callable[[], float]) -> tuple[Stop, str | None]:
@@ -177,6 +195,17 @@ class _Enumeration:
             if s.x is None:
                 return Stop.TIME_LIMIT, "time limit reached"
             self.examine(self.data.path_rows(s.x, self.relaxed.start), "the MILP")
+
+
+def _flown_prefix(report: CheckReport) -> int:
+    """How many points of the checked sequence the no-good cut keeps: up to the head of its
+    first leg that breaks a rule (the whole sequence when none does). Each leg is flown from
+    the heading the legs before it leave and arrives with the errors they leave, so a prefix
+    that breaks a rule breaks it in every sequence that starts with it."""
+    for j, leg in enumerate(report.legs):
+        if leg.violation:
+            return j + 2
+    return len(report.legs) + 1
 
 
 def milp_turning_front(
@@ -239,9 +268,13 @@ def milp_turning_front(
     run = _Enumeration(instance, turning, backend, formulation, deadline, max_sequences, say)
     for path in incumbents:
         run.examine(list(path), "a given incumbent")
-    for p in relax_result.front:
-        if p.corrections <= cap:
-            run.examine([instance.row_of(i) for i in p.path], "the Problem 1 MILP")
+    flown = [
+        run.examine([instance.row_of(i) for i in p.path], "the Problem 1 MILP")
+        for p in relax_result.front
+        if p.corrections <= cap
+    ]
+    if run.relaxed is not instance and not all(r is not None and r.feasible for r in flown):
+        _around_zones(run, backend, formulation, cap, deadline)
     relaxed = Relaxation(relax)
     stop, why = _sweep(run, relaxed.fewest, cap, say)
     stats.search_seconds = time.perf_counter() - t0
@@ -254,6 +287,29 @@ def milp_turning_front(
         for q, length, rows in pareto_points(run.known.points)
     ]
     return TurningFront(points, stop, relax, stats, why)
+
+
+def _around_zones(
+    run: _Enumeration, backend: str, formulation: str, cap: float, deadline: float
+) -> None:
+    """Examine the paths of the Problem 1 front *with* the zones, by MILP: their chords keep
+    clear of every zone, so their flown legs seldom enter one, and each that flies is an upper
+    bound (whatever the rest of the enumeration does, it is checked and cut like any other).
+    Only when a path of the relaxation's front does not fly: otherwise each budget of that
+    front already has its path."""
+    left = deadline - time.perf_counter()
+    if left <= 0:
+        return
+    around = milp_front(
+        run.instance,
+        "pareto",
+        backend=backend,
+        formulation=formulation,
+        time_limit=None if math.isinf(left) else left,
+    )
+    for p in around.front:
+        if p.corrections <= cap:
+            run.examine([run.instance.row_of(i) for i in p.path], "the Problem 1 MILP")
 
 
 def _sweep(

@@ -26,7 +26,11 @@ The relaxation (:func:`relaxation_of`)
     sequence that flies is one of Problem 1 on the instance with the cores for zones, and
     every Problem 1 front, bound, cost to go and MILP of the relaxation is computed there, over
     its candidate arcs (every chord that misses the cores, those through the zones included),
-    and every leg the search flies over them is tested by :class:`FlownZones`. Under the
+    and every leg the search flies over them is tested by :class:`FlownZones`. The same
+    argument at each t leaves out more (:func:`blocked_however_flown`, the *tapered cores*):
+    a chord whose point at t is deeper than :math:`(1 - t)\,2R + m` inside a zone, which near
+    Q holds for zones far smaller than 2R, and, from a free heading at A, a first leg whose
+    chord enters a zone. Both routes rest on this relaxation alike. Under the
     paper's model what is tested is the chord, the very test that leaves an arc out of
     :attr:`~uavplan.model.instance.Instance.arcs`, so a sequence that flies is one of Problem
     1 *with* the zones: the instance is its own relaxation, and no leg over its arcs enters a
@@ -50,6 +54,7 @@ The test (:class:`FlownZones`)
 
 from __future__ import annotations
 
+import math
 import weakref
 
 import numpy as np
@@ -61,22 +66,129 @@ from ...model.zones import Box, Cylinder, Sphere, Zone
 _WIDEN = 1e-9
 """Relative widening of a reach: a larger reach only names more candidates."""
 
-_relaxed: weakref.WeakKeyDictionary[Instance, dict[float, Instance]] = weakref.WeakKeyDictionary()
+_Key = tuple[float, object]
+_relaxed: weakref.WeakKeyDictionary[Instance, dict[_Key, Instance]] = weakref.WeakKeyDictionary()
 
 
 def relaxation_of(instance: Instance, turning: Turning) -> Instance:
     """The instance whose Problem 1 relaxes Problem 2 under ``turning`` (module docstring):
     ``instance`` itself without zones or under the paper's model, else the same points with
-    the zones' cores for zones (built once per instance and radius)."""
+    the zones' cores for zones and, for candidate arcs, those of the cores less every arc
+    that each flight of it enters (:func:`blocked_however_flown`), built once per instance,
+    radius and heading at A.
+
+    The arcs are set on the new instance in place of the ones it would build from its zones
+    (:attr:`~uavplan.model.instance.Instance.arcs` is a cached property), so it equals, by
+    ``==``, the points with the cores while having fewer arcs: it is used only where it is
+    made, never as a key."""
     if not instance.zones or turning.model == "paper":
         return instance
     built = _relaxed.setdefault(instance, {})
-    if turning.radius not in built:
+    key = (turning.radius, turning.heading)
+    if key not in built:
         scale = float(abs(instance.coords).max()) + turning.radius
-        shrink = 2.0 * turning.radius + 1e-6 * scale
-        cores = [core(zone, shrink) for zone in instance.zones]
-        built[turning.radius] = instance.with_zones([c for c in cores if c is not None])
-    return built[turning.radius]
+        margin = 1e-6 * scale
+        cores = [core(zone, 2.0 * turning.radius + margin) for zone in instance.zones]
+        relaxed = instance.with_zones([c for c in cores if c is not None])
+        arcs = relaxed.arcs
+        gone = blocked_however_flown(instance, turning, arcs, margin)
+        vars(relaxed)["arcs"] = _without(arcs, gone)
+        built[key] = relaxed
+    return built[key]
+
+
+def blocked_however_flown(
+    instance: Instance, turning: Turning, arcs: CandidateArcs, margin: float
+) -> np.ndarray:
+    r"""Which of ``arcs`` every flight under ``turning`` (geometric model) enters a zone on.
+
+    Tapered cores. The straight part of a leg from P to Q runs from the end T of its turning
+    arc to Q, with :math:`|T - P| \le 2R`, so its point :math:`(1 - t)T + tQ` lies within
+    :math:`(1 - t)\,2R` of the chord's point :math:`X(t) = (1 - t)P + tQ`, for every
+    :math:`t \in [0, 1]`. If for some t the ball of radius :math:`\rho(t) = (1 - t)\,2R + m`
+    around X(t) lies inside a zone, every flight of the leg enters that zone: the core of
+    :func:`relaxation_of` is the case t = 0, and near Q far smaller zones than 2R qualify.
+    For each shape, "the ball lies inside" is :math:`g(t) < 0` with g convex in t (a norm
+    of an affine function, or a maximum of affine ones, plus the affine :math:`\rho`), so a
+    golden-section search finds a good t; the arc is marked only when g is negative at the t
+    found, a witness, so a poor t can only keep an arc. The margin m (far above the rounding
+    of g) makes the ball's test strict.
+
+    The first leg from a free heading at A is the chord itself (:mod:`uavplan.model.
+    flown_leg`): such an arc is marked when the checker's own test says its chord enters a
+    zone.
+    """
+    coords, radius = instance.coords, turning.radius
+    p, q = coords[arcs.tails], coords[arcs.heads]
+    out = np.zeros(arcs.count, dtype=bool)
+    legs, zones = instance.zone_set.candidates(p, q, arcs.lengths)
+    for shape, test in _INSIDE.items():
+        sel = np.array([instance.zones[z].shape == shape for z in zones.tolist()], dtype=bool)
+        if not sel.any():
+            continue
+        leg = legs[sel]
+        rows = np.array([_numbers(instance.zones[z]) for z in zones[sel].tolist()])
+        a, d = p[leg], q[leg] - p[leg]
+
+        def g(t: np.ndarray, a=a, d=d, rows=rows, test=test) -> np.ndarray:
+            return test(a + t[:, None] * d, (1.0 - t) * (2.0 * radius) + margin, rows)
+
+        lo, hi = np.zeros(leg.size), np.ones(leg.size)
+        for _ in range(_GOLDEN_STEPS):
+            x1, x2 = hi - _PHI * (hi - lo), lo + _PHI * (hi - lo)
+            left = g(x1) < g(x2)
+            hi, lo = np.where(left, x2, hi), np.where(left, lo, x1)
+        out[leg[g(0.5 * (lo + hi)) < 0.0]] = True
+    if turning.heading is None:
+        zs = instance.zone_set
+        for j in np.flatnonzero(arcs.tails == instance.start).tolist():
+            a, b = coords[arcs.tails[j]], coords[arcs.heads[j]]
+            out[j] |= zs.first_blocking_flown(a, None, b, radius, turning.model) >= 0
+    return out
+
+
+_PHI = (math.sqrt(5.0) - 1.0) / 2.0
+_GOLDEN_STEPS = 48
+"""Golden-section steps: the interval shrinks to about 1e-10 of [0, 1]."""
+
+
+def _numbers(zone: Zone) -> tuple[float, ...]:
+    if isinstance(zone, Sphere):
+        return (zone.x, zone.y, zone.z, zone.radius, 0.0, 0.0)
+    if isinstance(zone, Cylinder):
+        return (zone.x, zone.y, zone.radius, zone.bottom, zone.top, 0.0)
+    return (*zone.lo, *zone.hi)
+
+
+def _sphere_holds(x: np.ndarray, rho: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Negative where the ball (x, rho) lies inside the sphere."""
+    return np.sqrt(((x - z[:, :3]) ** 2).sum(axis=1)) + rho - z[:, 3]
+
+
+def _cylinder_holds(x: np.ndarray, rho: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Negative where the ball (x, rho) lies inside the cylinder."""
+    side = np.sqrt(((x[:, :2] - z[:, :2]) ** 2).sum(axis=1)) + rho - z[:, 2]
+    return np.maximum(side, np.maximum(z[:, 3] - x[:, 2], x[:, 2] - z[:, 4]) + rho)
+
+
+def _box_holds(x: np.ndarray, rho: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """Negative where the ball (x, rho) lies inside the box."""
+    return np.maximum((z[:, :3] - x).max(axis=1), (x - z[:, 3:]).max(axis=1)) + rho
+
+
+_INSIDE = {"sphere": _sphere_holds, "cylinder": _cylinder_holds, "box": _box_holds}
+
+
+def _without(arcs: CandidateArcs, gone: np.ndarray) -> CandidateArcs:
+    """``arcs`` less those marked in ``gone``, in the same order."""
+    keep = ~gone
+    tails, heads, lengths = arcs.tails[keep], arcs.heads[keep], arcs.lengths[keep]
+    indptr = np.zeros(arcs.indptr.size, dtype=np.int64)
+    np.add.at(indptr, tails + 1, 1)
+    np.cumsum(indptr, out=indptr)
+    for a in (indptr, heads, lengths, tails):
+        a.setflags(write=False)
+    return CandidateArcs(indptr, heads, lengths, tails, start=arcs.start, end=arcs.end)
 
 
 def core(zone: Zone, shrink: float) -> Zone | None:

@@ -11,7 +11,8 @@ from uavplan.model import Instance, Kind, Parameters, Turning, check, generate, 
 from uavplan.model.flown_leg import turn_leg
 from uavplan.model.zones import Box, Cylinder, Sphere
 from uavplan.solvers import Status, read_certificate, solve, turning_front, verify
-from uavplan.solvers.turning.zones import core, relaxation_of
+from uavplan.solvers.turning.milp import _flown_prefix
+from uavplan.solvers.turning.zones import blocked_however_flown, core, relaxation_of
 
 import oracle
 from helpers import make_instance, random_instance
@@ -305,7 +306,10 @@ def test_routes_agree_on_generated_instances(seed, area, zones):
     assert label.status is milp.status
     assert label.status in (Status.OPTIMAL, Status.INFEASIBLE)
     assert_same_front(pairs(label.front), pairs(milp.front))
-    assert label.stats["zone_blocked"] > 0  # the zones are in the way of some flown legs
+    # The zones are in the way of some flown legs: the search drops them, or the relaxation
+    # already left out those that every flight enters.
+    relaxed = relaxation_of(inst, turning).arcs.count
+    assert label.stats["zone_blocked"] > 0 or relaxed < inst.open_arcs.count
     for p in [*label.front, *milp.front]:
         assert check(inst, p.path, problem=2, turning=turning).feasible
 
@@ -335,3 +339,68 @@ def chord_zone_paper(inst: Instance, turning: Turning, kind: str):
     a, b = rows[len(rows) // 2 - 1], rows[len(rows) // 2]
     m = 0.5 * (inst.coords[a] + inst.coords[b])
     return Sphere(float(m[0]), float(m[1]), float(m[2]), 300.0), None
+
+
+def small_zones(inst: Instance, turning: Turning, seed: int, count: int = 4) -> Instance:
+    """``inst`` with ``count`` zones of every shape, each smaller than 2R (so without a
+    core), centred on the chords of the Problem 1 optimum's legs, most of them near a leg's
+    head, where the tapered cores reach."""
+    rng = np.random.default_rng(seed)
+    rows = min(turning_front(inst, turning).points, key=lambda p: p.length).rows
+    kinds, zones = ("sphere", "cylinder", "box"), []
+    for i in range(count):
+        a = int(rng.integers(0, len(rows) - 1))
+        p, q = inst.coords[rows[a]], inst.coords[rows[a + 1]]
+        t = rng.uniform(0.55, 0.95)
+        c = p + t * (q - p)
+        zones.append(shape(kinds[i % 3], c, rng.uniform(0.1, 0.45) * 2 * turning.radius))
+    ends = (tuple(inst.coords[inst.start]), tuple(inst.coords[inst.end]))
+    return inst.with_zones([z for z in zones if not any(z.contains(e) for e in ends)])
+
+
+@pytest.mark.parametrize("seed", [2, 3, 5])
+@pytest.mark.parametrize("turning", [FREE, SET], ids=["free", "set"])
+def test_tapered_cores_drop_only_legs_every_flight_enters(seed, turning):
+    """Every arc the relaxation leaves out for the zones smaller than 2R enters a zone
+    whatever the heading it is flown from (free heading: the first leg, flown straight)."""
+    inst = small(seed)
+    zoned = small_zones(inst, turning, seed)
+    arcs = zoned.open_arcs
+    gone = blocked_however_flown(zoned, turning, arcs, 1e-3)
+    assert gone.any()
+    assert not relaxation_of(zoned, turning).zones  # no zone has a core: only tapers remove
+    assert relaxation_of(zoned, turning).arcs.count == arcs.count - int(gone.sum())
+    rng = np.random.default_rng(seed)
+    headings = rng.normal(size=(40, 3))
+    headings /= np.linalg.norm(headings, axis=1)[:, None]
+    zs, coords = zoned.zone_set, zoned.coords
+    for j in np.flatnonzero(gone).tolist():
+        a, b = int(arcs.tails[j]), int(arcs.heads[j])
+        p, q = coords[a], coords[b]
+        if a == zoned.start and turning.heading is None:
+            assert zs.first_blocking_flown(p, None, q, turning.radius, "geometric") >= 0
+            continue
+        back = tuple(float(c) for c in (p - q) / np.linalg.norm(p - q))
+        for u in [*map(tuple, headings.tolist()), back]:
+            assert zs.first_blocking_flown(p, u, q, turning.radius, "geometric") >= 0
+
+
+@pytest.mark.parametrize("seed", [2, 3, 5, 6])
+@pytest.mark.parametrize("turning", [FREE, SET], ids=["free", "set"])
+def test_zones_smaller_than_2r_both_routes_equal_brute_force(seed, turning):
+    """With zones too small for a core on the optimum's chords (the tapered cores and the
+    MILP route's prefix cuts at work), both routes give the brute force's front."""
+    zoned = small_zones(small(seed), turning, seed)
+    assert_routes_equal_brute_force(zoned, turning)
+
+
+def test_prefix_cut_ends_at_the_first_broken_leg():
+    """The MILP route's no-good cut keeps the sequence up to the head of its first leg that
+    breaks a rule, and the whole sequence when none does."""
+    inst, turning = detour()
+    rows = [inst.start, 1, inst.end]
+    fine = check(inst, inst.ids_of(rows), problem=2, turning=turning)
+    assert fine.feasible and _flown_prefix(fine) == 3
+    blocked_first = inst.with_zones([Sphere(1000.0, 2000.0, 0.0, 600.0)])
+    report = check(blocked_first, blocked_first.ids_of(rows), problem=2, turning=turning)
+    assert report.legs[0].violation and _flown_prefix(report) == 2
