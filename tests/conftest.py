@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import pytest
-from processes import Processes
+from processes import HANG_GUARD, Processes
 
 from uavplan.model import Instance, load
 
@@ -31,3 +31,14 @@ def processes() -> Iterator[Processes]:
         yield started
     finally:
         started.end_all()
+
+
+@pytest.fixture(autouse=True)
+def no_solver_left_running() -> Iterator[None]:
+    """Every solver call a test interrupted has returned before the next test starts: a solve
+    abandoned in its thread (solvers/interrupt.py) would still hold the worker's HiGHS
+    scheduler, and a later solve in the same process would fail."""
+    yield
+    from uavplan.solvers import interrupt
+
+    assert interrupt.join_abandoned(HANG_GUARD), "an interrupted solver call never returned"
