@@ -9,33 +9,27 @@ a run, with the run last done beside the bar. Like the sweep's bar
 from __future__ import annotations
 
 import sys
-import threading
 
 from tqdm import tqdm
 
 from ..run_done import RunDone
-from .sweep_display import shown
+from .sweep_display import BarAndLines
 
 
-class RunsBar:
+class RunsBar(BarAndLines):
     """A bar over a campaign's runs, and its progress lines.
 
     Parameters
     ----------
     what
         The bar's name (the command).
-    quiet
-        ``--quiet``: no bar and no lines.
-    forced
-        ``--progress``: the bar even when standard error is not a terminal.
+    quiet, forced
+        As for :class:`~uavplan.cli.sweep_display.BarAndLines`.
     """
 
     def __init__(self, what: str, quiet: bool = False, forced: bool = False) -> None:
-        self.what, self.quiet = what, quiet
-        self.enabled = shown(quiet, forced)
-        self._bar: tqdm | None = None  # type: ignore[type-arg]
-        self._lock = threading.Lock()
-        self._closed = False
+        super().__init__(quiet, forced)
+        self.what = what
 
     def done(self, run: RunDone) -> None:
         """Count one run (the ``on_run`` callable)."""
@@ -50,30 +44,6 @@ class RunsBar:
             self._bar.set_postfix_str(f"{run.label} ({run.seconds:.2f} s)", refresh=False)
             self._bar.update(run.index - self._bar.n)
             self._bar.refresh()
-
-    def say(self, line: str) -> None:
-        """Print a progress line, above the bar if there is one."""
-        if self.quiet:
-            return
-        with self._lock:
-            if self._bar is not None:
-                self._bar.write(line, file=sys.stderr)
-            else:
-                print(line, file=sys.stderr, flush=True)
-
-    def close(self) -> None:
-        """End the bar, its last state left on its own line."""
-        with self._lock:
-            self._closed = True
-            if self._bar is not None:
-                self._bar.close()
-                self._bar = None
-
-    def __enter__(self) -> RunsBar:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 __all__ = ["RunsBar"]

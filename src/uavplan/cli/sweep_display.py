@@ -24,7 +24,7 @@ import math
 import sys
 import threading
 import time
-from typing import Any
+from typing import Any, TypeVar
 
 from tqdm import tqdm
 
@@ -60,8 +60,14 @@ def shown(quiet: bool, forced: bool, stream: Any = None) -> bool:
         return False
 
 
-class SweepDisplay:
-    """Draws a sweep's steps, and keeps the last one for an interrupted front.
+_B = TypeVar("_B", bound="BarAndLines")
+
+
+class BarAndLines:
+    """A tqdm bar on standard error and the progress lines printed above it, shared by the
+    sweep's display and the runs' bar: no bar and no line under ``--quiet``; the bar where
+    :func:`shown` says; a bar closed once, after which nothing is drawn (a solver's thread may
+    outlive it).
 
     Parameters
     ----------
@@ -74,11 +80,43 @@ class SweepDisplay:
     def __init__(self, quiet: bool = False, forced: bool = False) -> None:
         self.quiet = quiet
         self.enabled = shown(quiet, forced)
-        self.last: Step | None = None
-        self.began = time.perf_counter()
-        self._bar: _Bar | None = None
+        self._bar: Any = None
         self._lock = threading.Lock()
         self._closed = False
+
+    def say(self, line: str) -> None:
+        """Print a progress line (the ``progress`` option), above the bar if there is one."""
+        if self.quiet:
+            return
+        with self._lock:
+            if self._bar is not None:
+                self._bar.write(line, file=sys.stderr)
+            else:
+                print(line, file=sys.stderr, flush=True)
+
+    def close(self) -> None:
+        """End the bar, its last state left on its own line."""
+        with self._lock:
+            self._closed = True
+            if self._bar is not None:
+                self._bar.close()
+                self._bar = None
+
+    def __enter__(self: _B) -> _B:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class SweepDisplay(BarAndLines):
+    """Draws a sweep's steps, and keeps the last one for an interrupted front (the parameters
+    of :class:`BarAndLines`)."""
+
+    def __init__(self, quiet: bool = False, forced: bool = False) -> None:
+        super().__init__(quiet, forced)
+        self.last: Step | None = None
+        self.began = time.perf_counter()
 
     def step(self, step: Step) -> None:
         """Take one step of the sweep (the ``on_step`` option)."""
@@ -101,30 +139,6 @@ class SweepDisplay:
             )
             bar.numbers = _numbers(step)
             bar.refresh()
-
-    def say(self, line: str) -> None:
-        """Print a progress line (the ``progress`` option), above the bar if there is one."""
-        if self.quiet:
-            return
-        with self._lock:
-            if self._bar is not None:
-                self._bar.write(line, file=sys.stderr)
-            else:
-                print(line, file=sys.stderr, flush=True)
-
-    def close(self) -> None:
-        """End the bar, its last state left on its own line."""
-        with self._lock:
-            self._closed = True
-            if self._bar is not None:
-                self._bar.close()
-                self._bar = None
-
-    def __enter__(self) -> SweepDisplay:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
     def partial(
         self,
