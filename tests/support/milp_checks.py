@@ -4,12 +4,14 @@ backend's front checked against label-setting's, and model files solved and read
 from __future__ import annotations
 
 import importlib.util
+import json
 import re
+import sys
 from itertools import product
 
-import highspy
 import pytest
 from numpy.testing import assert_allclose
+from processes import Processes
 
 from uavplan.model.formulation import FORMULATIONS
 from uavplan.solvers import BACKENDS, label_front
@@ -54,22 +56,39 @@ def _point(text: str) -> int:
     return -int(text[1:]) if text.startswith("n") else int(text)
 
 
+_SOLVE_FILE = """
+import json, sys
+import highspy
+h = highspy.Highs()
+h.setOptionValue("output_flag", False)
+h.setOptionValue("mip_rel_gap", 1e-9)
+assert h.readModel(sys.argv[1]) == highspy.HighsStatus.kOk
+h.run()
+status = h.modelStatusToString(h.getModelStatus())
+out = {"status": status, "objective": None, "values": {}}
+if status == "Optimal":
+    out["objective"] = h.getInfo().objective_function_value
+    out["values"] = dict(zip(h.getLp().col_names_, h.getSolution().col_value))
+json.dump(out, sys.stdout)
+"""
+
+
 def solve_model_file(path) -> tuple[str, float, dict[str, float]]:
-    """Read a model file with highspy and solve it to the package's gaps; return the status,
-    the objective and every column's value by its name in the file."""
-    h = highspy.Highs()
-    h.setOptionValue("output_flag", False)
-    h.setOptionValue("mip_rel_gap", 1e-9)
-    # HiGHS starts one thread scheduler per process, and a later solve asking for another
-    # number of threads fails ("Not Set"): the backend's solves in the same process use 1
-    h.setOptionValue("threads", 1)
-    assert h.readModel(str(path)) == highspy.HighsStatus.kOk
-    h.run()
-    status = h.modelStatusToString(h.getModelStatus())
-    if status != "Optimal":
-        return status, float("inf"), {}
-    names = list(h.getLp().col_names_)
-    return status, h.getInfo().objective_function_value, dict(zip(names, h.getSolution().col_value))
+    """Read a model file with highspy and solve it to the package's gaps, in a process of its
+    own (a third party's solve: nothing of the test process's HiGHS, whose one scheduler per
+    process earlier solves may have set up otherwise, enters it); return the status, the
+    objective and every column's value by its name in the file. The process is ended
+    whatever happens (:class:`processes.Processes`)."""
+    own = Processes()
+    try:
+        done = own.run([sys.executable, "-c", _SOLVE_FILE, str(path)], capture_output=True)
+    finally:
+        own.end_all()
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout)
+    if out["status"] != "Optimal":
+        return out["status"], float("inf"), {}
+    return out["status"], out["objective"], out["values"]
 
 
 def path_from_columns(values: dict[str, float], start: int) -> tuple[list[int], int]:
