@@ -47,3 +47,17 @@ def test_every_public_name_has_an_api_entry():
     listed = set(re.findall(r"^   ([A-Za-z_][\w.]*)$", text, flags=re.M))
     missing = sorted(set(uavplan.__all__) - listed)
     assert not missing, f"not in docs/api.rst: {missing}"
+
+
+def test_the_library_page_example_runs_as_shown(tmp_path, monkeypatch):
+    """The Python example of docs/library.md runs as printed, in an empty folder, and its run
+    file scores as the path the solver found."""
+    text = (DOCS / "library.md").read_text(encoding="utf-8")
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert len(blocks) == 1
+    monkeypatch.chdir(tmp_path)
+    scope: dict[str, object] = {}
+    exec(compile(blocks[0], str(DOCS / "library.md"), "exec"), scope)
+    rows = scope["rows"]
+    assert list(rows["status"]) == ["feasible"] * len(rows)  # type: ignore[index]
+    assert (tmp_path / "my-runs" / "astar.json").is_file()

@@ -244,6 +244,55 @@ def test_a_bad_run_file_is_refused_naming_the_field(tmp_path, fields, message):
         library.read_run(path)
 
 
+def test_write_run_writes_what_read_run_reads(tmp_path):
+    """write_run's file reads back as the run it returned, and scores as the paths it holds."""
+    paths = [p.path for p in front(D100, 1).points]
+    run = library.write_run(
+        tmp_path / "a.json", method="mine", instance=D100, paths=paths, runtime_s=0.5, seed=2
+    )
+    assert library.read_run(tmp_path / "a.json") == run
+    assert (run.method, run.seed, run.problem, run.paths) == ("mine", 2, 1, tuple(paths))
+    rows, _summary = library.score([], runs=[run])
+    assert rows["at_optimum"].all() and len(rows) == len(paths)
+
+
+@pytest.mark.parametrize(
+    ("fields", "message"),
+    [
+        ({"instance": "nope"}, "instance: 'nope' is not a library instance"),
+        ({"paths": [[0]]}, r"paths\[0\]: expected a list of at least two"),
+        ({"problem": 3}, "problem: expected 1 or 2"),
+        ({"runtime_s": float("nan")}, "not a run"),
+        ({"method": " "}, "method: expected a non-empty name"),
+    ],
+)
+def test_write_run_refuses_what_read_run_refuses_and_writes_nothing(tmp_path, fields, message):
+    """A field read_run would refuse is refused before the file is touched: an existing file
+    stays as it was, and no temporary file is left beside it."""
+    target = tmp_path / "a.json"
+    target.write_text("before", encoding="utf-8")
+    good = {"method": "mine", "instance": D100, "paths": [[0, 612]], "runtime_s": 1.0}
+    with pytest.raises(LibraryError, match=f"a.json: {message}"):
+        library.write_run(target, **{**good, **fields})
+    assert target.read_text(encoding="utf-8") == "before"
+    assert [p.name for p in tmp_path.iterdir()] == ["a.json"]
+
+
+def test_score_draws_a_bar_over_the_runs(capsys):
+    """progress=True: tqdm's bar on standard error, counting every run to the total, and the
+    results are those of a score without it; anything but a bool or a callable is refused."""
+    rows, summary = library.score(["astar-basic"], SMALL[:2], progress=True)
+    err = capsys.readouterr().err
+    assert "library score" in err and "2/2" in err
+    quiet_rows, _ = library.score(["astar-basic"], SMALL[:2])
+    assert list(rows["length"]) == list(quiet_rows["length"])
+    lines: list[str] = []
+    library.score(["astar-basic"], SMALL[:1], progress=lines.append)
+    assert len(lines) == 1 and lines[0].startswith(f"{SMALL[0]}: astar-basic: ")
+    with pytest.raises(LibraryError, match="progress: expected True, False or a callable"):
+        library.score(["astar-basic"], SMALL[:1], progress="yes")
+
+
 def test_two_files_of_one_run_and_non_strict_json_are_refused(tmp_path):
     """The same run twice, and NaN, are refused."""
     write_run(tmp_path / "a.json")

@@ -13,7 +13,7 @@ package version that did. ``benchmarks/library.py`` proves them all again and co
     lib.names()                                     # every instance
     inst = lib.load("p1-0100km-d061-v50-u25-z000-s1")   # drawn by the generator
     lib.front("p1-0100km-d061-v50-u25-z000-s1", 2)  # the stored Problem 2 front
-    rows, summary = lib.score(["astar", "ga"])      # gaps to the stored fronts
+    rows, summary = lib.score(["astar", "ga"], progress=True)  # gaps to the stored fronts
 
 Scores (:mod:`uavplan.library.scoring`) measure the heuristics, or the paths of any program
 written as run files, against the stored fronts without solving anything again.
@@ -21,7 +21,7 @@ written as run files, against the stored fronts without solving anything again.
 
 from .catalogue import Definition, LibraryError, definition, load, name_of, names
 from .fronts import StoredFront, StoredPoint, front, provers
-from .scoring import RUN_FORMAT, UserRun, read_run, read_runs, score, summary
+from .scoring import RUN_FORMAT, UserRun, read_run, read_runs, score, summary, write_run
 
 __all__ = [
     "RUN_FORMAT",
@@ -40,4 +40,5 @@ __all__ = [
     "read_runs",
     "score",
     "summary",
+    "write_run",
 ]

@@ -44,7 +44,7 @@ from typing import TYPE_CHECKING, Any
 
 from ..heuristics import HEURISTICS, run_heuristic
 from ..model import Instance, check
-from ..model.files import read_input
+from ..model.files import OutputError, atomic_path, read_input
 from ..model.nesting import NestingError
 from ..model.quoting import quote
 from ..model.strict_json import loads as strict_loads
@@ -115,10 +115,6 @@ def read_run(path: str | Path) -> UserRun:
         If the file cannot be read or is not such a run; the message names the file and field.
     """
     where = str(path)
-
-    def bad(field: str, what: str) -> LibraryError:
-        return LibraryError(f"{where}: {field}: {what}")
-
     try:
         text = read_input(path).decode("utf-8")
     except (OSError, UnicodeDecodeError) as exc:
@@ -133,6 +129,15 @@ def read_run(path: str | Path) -> UserRun:
         raise LibraryError(f"{where}: not a run file ({exc})") from None
     except ValueError as exc:
         raise LibraryError(f"{where}: not strict JSON ({exc})") from None
+    return _run_of(doc, where)
+
+
+def _run_of(doc: Any, where: str) -> UserRun:
+    """The run a parsed run file holds, by the module docstring's rules (``where`` names it)."""
+
+    def bad(field: str, what: str) -> LibraryError:
+        return LibraryError(f"{where}: {field}: {what}")
+
     if not isinstance(doc, dict):
         raise LibraryError(f"{where}: expected one JSON object")
     for key in doc:
@@ -210,6 +215,51 @@ def read_runs(sources: Iterable[str | Path]) -> list[UserRun]:
             )
         seen[key] = r.source
     return out
+
+
+def write_run(
+    path: str | Path,
+    *,
+    method: str,
+    instance: str,
+    paths: Iterable[Sequence[int]],
+    runtime_s: float,
+    problem: int = 1,
+    seed: int | None = None,
+) -> UserRun:
+    """Write one run file (the module docstring's format) and return the run it holds.
+
+    The document is checked by :func:`read_run`'s rules before anything is written, and the
+    file is written whole or not at all (a temporary file beside it, renamed); an existing file
+    is replaced. ``paths`` are the point numbers from A to B of every path the run found.
+
+    Raises
+    ------
+    LibraryError
+        If a field is not what a run file holds (the message names it), or the file cannot
+        be written.
+    """
+    doc = {
+        "format": RUN_FORMAT,
+        "version": 1,
+        "method": method,
+        "instance": instance,
+        "problem": problem,
+        "seed": seed,
+        "runtime_s": runtime_s,
+        "paths": [[v.item() if hasattr(v, "item") else v for v in p] for p in paths],
+    }
+    try:
+        text = json.dumps(doc, allow_nan=False) + "\n"
+    except (TypeError, ValueError) as exc:
+        raise LibraryError(f"{path}: not a run ({exc})") from None
+    run = _run_of(json.loads(text), str(path))
+    try:
+        with atomic_path(path) as tmp:
+            Path(tmp).write_text(text, encoding="utf-8")
+    except OutputError as exc:
+        raise LibraryError(str(exc)) from None
+    return run
 
 
 def measure(
@@ -298,7 +348,7 @@ def score(
     runs: Sequence[UserRun] = (),
     generations: int | None = None,
     population: int | None = None,
-    progress: Callable[[str], None] | None = None,
+    progress: bool | Callable[[str], None] | None = None,
     on_run: OnRun | None = None,
 ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Score methods on library instances against the stored certified fronts.
@@ -318,7 +368,8 @@ def score(
     generations, population
         GA options (default: the GA's).
     progress
-        Receives one line per run.
+        ``True``: a progress bar over the runs (tqdm's, on standard error, or drawn in the
+        notebook), the run last done beside it; a callable: receives one line per run instead.
     on_run
         Receives a :class:`~uavplan.run_done.RunDone` as each heuristic's run ends (user
         runs are scored, not run, and not counted).
@@ -339,13 +390,44 @@ def score(
         If a path beats a certified front.
     """
     options = _score_options(methods, problem, seeds, generations, population)
+    if not (progress is None or isinstance(progress, bool) or callable(progress)):
+        raise LibraryError(f"progress: expected True, False or a callable, got {quote(progress)}")
     chosen = list(definitions()) if names is None else list(names)
     for name in chosen:
         definition(name)
-    say = progress or (lambda _line: None)
-    rows: list[dict[str, Any]] = []
     plan = [(m, seed) for m in methods for seed in _seeds(m, seeds)]
-    total, done = len(plan) * len(chosen), 0
+    total = len(plan) * len(chosen)
+    if progress is True:
+        from tqdm.auto import tqdm
+
+        with tqdm(total=total, desc="library score", unit="run") as bar:
+
+            def tick(run: RunDone) -> None:
+                bar.set_postfix_str(f"{run.label} ({run.seconds:.2f} s)", refresh=False)
+                bar.update(run.index - bar.n)
+                if on_run is not None:
+                    on_run(run)
+
+            return _score(methods, chosen, plan, total, problem, runs, options, None, tick)
+    say = progress if callable(progress) else None
+    return _score(methods, chosen, plan, total, problem, runs, options, say, on_run)
+
+
+def _score(
+    methods: Sequence[str],
+    chosen: list[str],
+    plan: list[tuple[str, int | None]],
+    total: int,
+    problem: int,
+    runs: Sequence[UserRun],
+    options: dict[str, Any],
+    say: Callable[[str], None] | None,
+    on_run: OnRun | None,
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """:func:`score`'s runs, its arguments checked: ``plan`` the (method, seed) pairs run on
+    each instance of ``chosen``, ``total`` the number of runs."""
+    rows: list[dict[str, Any]] = []
+    done = 0
     for name in chosen:
         todo = [r for r in runs if r.instance == name]
         if not methods and not todo:
@@ -359,7 +441,8 @@ def score(
             found = [res.point.path] if res.point is not None else []
             rows += _rows(name, inst, problem, m, seed, found, took, res.reason or "")
             label = f"{name}: {m}{'' if seed is None else f' seed {seed}'}"
-            say(f"{label}: {took:.2f} s")
+            if say is not None:
+                say(f"{label}: {took:.2f} s")
             done += 1
             if on_run is not None:
                 on_run(RunDone(done, total, label, took))
