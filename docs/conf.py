@@ -12,7 +12,8 @@ Generated parts:
 * the CLI reference, from ``uavplan.cli.parser.build_parser()`` (``_ext/cli_reference.py``);
 * the API reference, by autosummary from the docstrings (``api.md``);
 * ``methods.md``, by ``scripts/methods_table.py`` from the registry (checked by the suite);
-* the benchmark tables, from the CSV files the benchmark scripts write into ``data/``;
+* the benchmark tables, from the CSV files the benchmark scripts write into ``data/``, and the
+  figures the prose quotes, from ``data/quoted.toml`` (``benchmarks/quoted.py``);
 * the notebooks, executed through jupyter-cache in ``build/jupyter_cache``, which
   ``tests/test_notebooks.py`` fills when it runs them, so that CI executes them once.
 """
@@ -27,6 +28,7 @@ ROOT = HERE.parent
 sys.path.insert(0, str(HERE / "_ext"))
 
 import jupyter_server_mathjax  # noqa: E402
+import quoted_figures  # noqa: E402
 
 import uavplan  # noqa: E402
 
@@ -66,7 +68,10 @@ numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
 
-myst_enable_extensions = ["colon_fence", "dollarmath"]
+myst_enable_extensions = ["colon_fence", "dollarmath", "substitution"]
+# The figures the prose quotes ("{{ demo_s }}"), from their one source: docs/data/quoted.toml,
+# which benchmarks/quoted.py measures and writes (tests/test_quoted_figures.py).
+myst_substitutions = quoted_figures.texts()
 myst_heading_anchors = 3
 myst_all_links_external = False  # the default, stated: a link to a page is checked
 
