@@ -11,6 +11,7 @@ discarded run; the slow ones run only when asked:
     .venv/bin/python benchmarks/quoted.py --write           # and write docs/data/quoted.toml
     .venv/bin/python benchmarks/quoted.py --only demo_s --write
     .venv/bin/python benchmarks/quoted.py --slow --suite --write   # the big-M MILP, the suite
+    .venv/bin/python benchmarks/quoted.py --only docs_fresh_s docs_again_s --write
 
 A figure not measured in a run keeps its entry (its own command, date and machine). The
 machine is shared: the load average is printed with the table.
@@ -82,6 +83,29 @@ def suite_s() -> float:
     )
 
 
+def _clone_docs() -> tuple[float, float]:
+    """``make docs`` in a fresh clone of the committed tree: the first build (the set-up of
+    ``.venv`` and the notebooks' execution included), then the next one (cached)."""
+    with tempfile.TemporaryDirectory() as folder:
+        clone = Path(folder) / "uavplan"
+        subprocess.run(["git", "clone", "-q", str(ROOT), str(clone)], check=True)
+        first = _wall(["make", "docs"], cwd=clone, shown=True)
+        again = _wall(["make", "docs"], cwd=clone, shown=True)
+    return first, again
+
+
+_DOCS: dict[str, float] = {}
+
+
+def _docs(which: int) -> Callable[[], float]:
+    def run() -> float:
+        if not _DOCS:
+            _DOCS["first"], _DOCS["again"] = _clone_docs()
+        return _DOCS["first" if which == 0 else "again"]
+
+    return run
+
+
 FIGURES: dict[str, tuple[str, str, Callable[[], float], str]] = {
     "demo_s": ("s", "uavplan " + " ".join(DEMO) + " FILE.png", demo_s, "quick"),
     "dataset1_label_s": ("s", "uavplan.solve(dataset1, method='label').runtime",
@@ -92,10 +116,12 @@ FIGURES: dict[str, tuple[str, str, Callable[[], float], str]] = {
                         ".runtime", _solve("milp", formulation="big-m"), "slow"),
     "tests_collected": ("count", "pytest --collect-only -q", tests_collected, "once"),
     "suite_s": ("s", "python -m pytest -n auto", suite_s, "suite"),
+    "docs_fresh_s": ("s", "git clone; make docs (the first build)", _docs(0), "docs"),
+    "docs_again_s": ("s", "make docs again in that clone", _docs(1), "docs"),
 }  # fmt: skip
 """Each figure: its unit, the command it times, how to measure it, and its kind (``quick``
 figures run ``--repeat`` times; ``slow`` ones once and with ``--slow``; ``once`` ones once;
-``suite`` only with ``--suite``)."""
+``suite`` only with ``--suite``, ``docs`` only with ``--docs``)."""
 
 
 def _machine() -> str:
@@ -127,12 +153,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", nargs="+", choices=sorted(FIGURES), help="these figures")
     parser.add_argument("--slow", action="store_true", help="the big-M MILP too")
     parser.add_argument("--suite", action="store_true", help="the whole suite too")
+    parser.add_argument("--docs", action="store_true", help="make docs in a fresh clone too")
     parser.add_argument("--write", action="store_true", help=f"write {quoted_figures.SOURCE}")
     args = parser.parse_args(argv)
     chosen = args.only or [
         n for n, (_u, _c, _f, kind) in FIGURES.items()
         if kind in ("quick", "once") or (kind == "slow" and args.slow)
-        or (kind == "suite" and args.suite)
+        or (kind == "suite" and args.suite) or (kind == "docs" and args.docs)
     ]  # fmt: skip
     old = quoted_figures.entries() if quoted_figures.SOURCE.exists() else {}
     new = dict(old)
