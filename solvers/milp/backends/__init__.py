@@ -14,7 +14,8 @@ SIGINT and SIGTERM raise in the caller at once, whatever the solver is doing, an
 is asked to stop -- HiGHS (also under cvxpy) at its next LP iteration or MIP check, CP-SAT at
 once, SCIP not at all (it runs on in its thread; see :mod:`.scip`). Each module says how.
 
-Backends are imported on first use, so ``import uavplan`` does not load OR-Tools or cvxpy.
+Backends are imported on first use, so ``import uavplan`` does not load OR-Tools or cvxpy;
+both are extras of the package (:mod:`uavplan.model.extras`), HiGHS is not.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from __future__ import annotations
 import importlib
 
 from ....model import Instance
+from ....model.extras import needs
 from ....model.formulation import MilpData
 from .base import Backend, MilpSolve, Progress, SolveRequest
 
@@ -41,11 +43,14 @@ def backend_class(name: str) -> type[Backend]:
     ------
     ValueError
         For an unknown name.
+    ~uavplan.model.extras.MissingExtra
+        For a backend whose library (an extra of the package) is not installed.
     """
     if name not in BACKENDS:
         raise ValueError(f"unknown backend {name!r} (expected one of {', '.join(BACKENDS)})")
     module, cls = BACKENDS[name]
-    return getattr(importlib.import_module(f"{__name__}.{module}"), cls)
+    with needs(f"backend {name}"):
+        return getattr(importlib.import_module(f"{__name__}.{module}"), cls)
 
 
 def make_backend(

@@ -38,6 +38,7 @@ from types import FrameType
 from typing import Any, TextIO
 
 from ..model import InstanceError, ParameterError
+from ..model.extras import MissingExtra
 from ..model.files import OutputError
 from ..model.option_error import OptionError
 from ..model.quoting import cut
@@ -55,8 +56,11 @@ BAD_INPUT: tuple[type[BaseException], ...] = (
     OutputError,
     ParameterError,
     CertificateError,
+    MissingExtra,
 )
-"""Exceptions that are bad input or usage: exit 2, their message as the line."""
+"""Exceptions that are bad input or usage: exit 2, their message as the line (a feature whose
+extra is not installed, :class:`~uavplan.model.extras.MissingExtra`, is a usage error: it names
+the extra to install)."""
 
 NOT_PROVED = 4
 """``solve --require-optimal``: a path was found, but not every front point is proved

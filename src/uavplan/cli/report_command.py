@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 
 from ..html_report import SUFFIX, report
+from ..model.extras import require
 from ..model.option_error import OptionError
 from ..solvers import solve
 from ..solvers.certificates.certificate import certificate_of, now
@@ -28,6 +29,7 @@ def run(args: argparse.Namespace) -> int:
     except OptionError as exc:
         raise as_usage(exc, args) from None
     writable(args.output, SUFFIX)
+    require("uavplan report", "plotly")  # the page's figures: an extra, refused before the solve
     instance = instance_of(args)
     options = flag_options(args, instance)
     try:

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from typing import Any, NoReturn
 
 from ..model import Instance, InstanceError, Reliability, Turning, load, write_instance
+from ..model.extras import require
 from ..model.files import check_target
 from ..model.io import REQUIRED_PARAMETERS, STDIN, loads
 from ..model.option_error import OptionError
@@ -189,7 +190,9 @@ def writable(path: str, *suffixes: str) -> None:
 
 
 def writable_figure(path: str) -> None:
-    """:func:`writable` for a figure: the suffixes the plotting module writes."""
+    """:func:`writable` for a figure: the suffixes the plotting module writes (matplotlib,
+    an extra: its absence is a usage error, before any work)."""
+    require("--plot", "matplotlib")
     from ..plotting import FORMATS
 
     writable(path, *FORMATS)

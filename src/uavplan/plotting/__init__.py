@@ -7,7 +7,8 @@ Every function draws on a :class:`matplotlib.figure.Figure` in the package's one
 then keeps the window open). Each takes ``ax=`` to draw into a panel of a larger figure.
 :func:`save` writes PNG, SVG or PDF. ``uavplan solve --plot`` writes :func:`paths_figure`
 through :func:`plot_paths`. The interactive figures (:mod:`.interactive`: :func:`trajectories_3d`,
-:func:`front_figure`, :func:`sawtooth_figure`) are plotly's, for notebooks and the HTML report.
+:func:`front_figure`, :func:`sawtooth_figure`) are plotly's, for notebooks and the HTML report. matplotlib and plotly are extras of the
+package (``plot`` and ``report``): a figure whose library is missing says which to install.
 """
 
 from __future__ import annotations
@@ -16,6 +17,8 @@ import importlib
 import sys
 import types
 from typing import TYPE_CHECKING, Any
+
+from ..model.extras import needs
 
 if TYPE_CHECKING:
     from .convergence import convergence
@@ -59,7 +62,8 @@ interactive figures (plotly) load no matplotlib, and the matplotlib ones no plot
 def __getattr__(name: str) -> Any:
     if name not in _LAZY:
         raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+    with needs(f"uavplan.plotting.{name}"):
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
     globals()[name] = value
     return value
 
