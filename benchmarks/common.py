@@ -17,7 +17,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Callable
-from importlib.metadata import version
+from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 from typing import Any
 
@@ -84,8 +84,16 @@ def header() -> str:
         f"machine: {platform.machine()}, {cores} cores, {platform.platform()}, "
         f"Python {platform.python_version()}"
     )
-    versions = "versions: " + ", ".join(f"{p} {version(p)}" for p in PACKAGES)
+    versions = "versions: " + ", ".join(f"{p} {_version(p)}" for p in PACKAGES)
     return machine + "\n" + versions
+
+
+def _version(package: str) -> str:
+    """A distribution's version, or "not installed" (an extra a user install lacks)."""
+    try:
+        return version(package)
+    except PackageNotFoundError:
+        return "not installed"
 
 
 def report(table: pd.DataFrame, csv: str | None, floats: str = "{:.3f}") -> None:
