@@ -7,8 +7,9 @@ Every function draws on a :class:`matplotlib.figure.Figure` in the package's one
 then keeps the window open). Each takes ``ax=`` to draw into a panel of a larger figure.
 :func:`save` writes PNG, SVG or PDF. ``uavplan solve --plot`` writes :func:`paths_figure`
 through :func:`plot_paths`. The interactive figures (:mod:`.interactive`: :func:`trajectories_3d`,
-:func:`front_figure`, :func:`sawtooth_figure`) are plotly's, for notebooks and the HTML report. matplotlib and plotly are extras of the
-package (``plot`` and ``report``): a figure whose library is missing says which to install.
+:func:`front_figure`, :func:`sawtooth_figure`) are plotly's, for notebooks and the HTML report.
+matplotlib and plotly are extras of the package (``plot`` and ``report``): a figure whose
+library is missing says which extra to install.
 """
 
 from __future__ import annotations
