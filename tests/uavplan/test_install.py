@@ -11,7 +11,6 @@ import re
 import shutil
 import subprocess
 import sys
-from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
@@ -68,11 +67,9 @@ def _names(processes: Processes, python: Path) -> set[str]:
     return {re.sub(r"[-_.]+", "-", d["name"]).lower() for d in json.loads(out.stdout)}
 
 
-@pytest.fixture(scope="module")
-def venv(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Venv]:
+def _install(tmp: Path, processes: Processes) -> Venv:
     """The wheel built from a copy of the clone, installed with its dependencies (from pip's
-    cache or the registry) into a fresh venv; every process ended whatever happens."""
-    tmp = tmp_path_factory.mktemp("install")
+    cache or the registry) into a fresh venv under ``tmp``."""
     src, wheels, root = tmp / "src", tmp / "wheels", tmp / "venv"
     shutil.copytree(
         ROOT,
@@ -81,21 +78,17 @@ def venv(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Venv]:
             ".venv", ".git", "build", "*.egg-info", "__pycache__", ".*_cache", ".hypothesis"
         ),
     )
-    processes = Processes()
-    try:
-        pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
-        build = ["wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(wheels)]
-        processes.run([*pip, *build, str(src)], check=True, cwd=tmp, capture_output=True)
-        wheel = next(wheels.glob("uavplan-*.whl"))
-        processes.run([sys.executable, "-m", "venv", str(root)], check=True, capture_output=True)
-        python = root / "bin" / "python"
-        before = _names(processes, python)
-        install = [str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]
-        done = processes.run([*install, str(wheel)], capture_output=True, text=True)
-        assert done.returncode == 0, done.stderr
-        yield Venv(root, before)
-    finally:
-        processes.end_all()
+    pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
+    build = ["wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(wheels)]
+    processes.run([*pip, *build, str(src)], check=True, cwd=tmp, capture_output=True)
+    wheel = next(wheels.glob("uavplan-*.whl"))
+    processes.run([sys.executable, "-m", "venv", str(root)], check=True, capture_output=True)
+    python = root / "bin" / "python"
+    before = _names(processes, python)
+    install = [str(python), "-m", "pip", "install", "--quiet", "--disable-pip-version-check"]
+    done = processes.run([*install, str(wheel)], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return Venv(root, before)
 
 
 def _run(processes: Processes, venv: Venv, *args: str, cwd: Path) -> subprocess.CompletedProcess:
@@ -106,10 +99,26 @@ def _run(processes: Processes, venv: Venv, *args: str, cwd: Path) -> subprocess.
     )
 
 
-def test_the_installed_wheel_solves_dataset1_as_the_package_does(venv, tmp_path, processes):
+def test_the_wheel_installs_alone_into_a_fresh_venv_and_solves(tmp_path, processes):
+    """The wheel in a fresh venv solves data set 1 as this process does, adds only its runtime
+    dependencies, holds its data and names each missing extra (one test: one install, however
+    the test workers share the suite)."""
+    venv = _install(tmp_path / "install", processes)
+    work = tmp_path / "work"
+    work.mkdir()
+    _solves_dataset1_as_the_package_does(venv, work, processes)
+    _installs_its_runtime_dependencies_alone(venv, processes)
+    _holds_what_a_solve_reads(venv, work, processes)
+    for args, extra in MISSING:
+        _a_feature_of_a_missing_extra_names_it(
+            venv, tmp_path / f"no-{extra}", processes, args, extra
+        )
+
+
+def _solves_dataset1_as_the_package_does(venv: Venv, cwd: Path, processes: Processes) -> None:
     """``uavplan solve dataset1`` from the venv exits 0 and prints the front the package
     computes in this process: each point's corrections, length and path."""
-    done = _run(processes, venv, "solve", "dataset1", cwd=tmp_path)
+    done = _run(processes, venv, "solve", "dataset1", cwd=cwd)
     assert done.returncode == 0, done.stderr
     expected = uavplan.solve(uavplan.load("dataset1"))
     rows = re.findall(
@@ -119,14 +128,14 @@ def test_the_installed_wheel_solves_dataset1_as_the_package_does(venv, tmp_path,
         (str(p.corrections), f"{p.length:.4f}", "-".join(map(str, p.path))) for p in expected.front
     ]
     assert [p.corrections for p in expected.front] == [8, 9]  # what two exact methods agree on
-    as_json = _run(processes, venv, "solve", "dataset1", "--json", cwd=tmp_path)
+    as_json = _run(processes, venv, "solve", "dataset1", "--json", cwd=cwd)
     front = json.loads(as_json.stdout)["front"]
     assert [(p["corrections"], p["length"], p["path"]) for p in front] == [
         (p.corrections, p.length, list(p.path)) for p in expected.front
     ]
 
 
-def test_the_wheel_installs_its_runtime_dependencies_alone(venv, processes):
+def _installs_its_runtime_dependencies_alone(venv: Venv, processes: Processes) -> None:
     """Every distribution the install added is one uavplan depends on without an extra: no
     test, docs or development tool, and no extra's library."""
     out = processes.run([str(venv.python), "-c", DEPENDED_ON], capture_output=True, text=True)
@@ -139,28 +148,21 @@ def test_the_wheel_installs_its_runtime_dependencies_alone(venv, processes):
         assert tool not in added, tool
 
 
-def test_the_wheel_holds_what_a_solve_reads(venv, tmp_path, processes):
+def _holds_what_a_solve_reads(venv: Venv, cwd: Path, processes: Processes) -> None:
     """The bundled data, the library's definitions and fronts, the certificate's schema and
     py.typed are installed: a certificate is written and verified, the library listed."""
-    cert = tmp_path / "c.json"
+    cert = cwd / "c.json"
     for args in (
         ["solve", "dataset2", "--certificate", str(cert)],
         ["verify", str(cert)],
         ["library", "list"],
     ):
-        done = _run(processes, venv, *args, cwd=tmp_path)
+        done = _run(processes, venv, *args, cwd=cwd)
         assert done.returncode == 0, (args, done.stderr)
+    where = "import uavplan, os; print(os.path.dirname(uavplan.__file__))"
     site = Path(
         processes.run(
-            [
-                str(venv.python),
-                "-c",
-                "import uavplan, os; print(os.path.dirname(uavplan.__file__))",
-            ],
-            capture_output=True,
-            text=True,
-            cwd=tmp_path,
-            check=True,
+            [str(venv.python), "-c", where], capture_output=True, text=True, cwd=cwd, check=True
         ).stdout.strip()
     )
     assert site.is_relative_to(venv.root)
@@ -175,18 +177,21 @@ def test_the_wheel_holds_what_a_solve_reads(venv, tmp_path, processes):
         assert (site / part).is_file(), part
 
 
-@pytest.mark.parametrize(
-    ("args", "extra"),
-    [
-        (["solve", "dataset1", "--plot", "front.png"], "plot"),
-        (["report", "dataset1", "-o", "report.html"], "report"),
-        (["solve", "dataset1", "--method", "milp", "--backend", "ortools-cpsat"], "ortools"),
-        (["solve", "dataset1", "--method", "milp", "--backend", "cvxpy"], "cvxpy"),
-    ],
-)
-def test_a_feature_of_a_missing_extra_names_it(venv, tmp_path, processes, args, extra):
+MISSING = [
+    (["solve", "dataset1", "--plot", "front.png"], "plot"),
+    (["report", "dataset1", "-o", "report.html"], "report"),
+    (["solve", "dataset1", "--method", "milp", "--backend", "ortools-cpsat"], "ortools"),
+    (["solve", "dataset1", "--method", "milp", "--backend", "cvxpy"], "cvxpy"),
+]
+"""A command of each extra the user's install lacks, and the extra."""
+
+
+def _a_feature_of_a_missing_extra_names_it(
+    venv: Venv, cwd: Path, processes: Processes, args: list[str], extra: str
+) -> None:
     """Without its extra a feature exits 2 with one line naming the extra, writing nothing."""
-    done = _run(processes, venv, *args, cwd=tmp_path)
+    cwd.mkdir()
+    done = _run(processes, venv, *args, cwd=cwd)
     assert done.returncode == 2, done.stderr
     assert done.stderr.count("\n") == 1 and f"pip install 'uavplan[{extra}]'" in done.stderr
-    assert list(tmp_path.iterdir()) == []
+    assert list(cwd.iterdir()) == []
