@@ -36,6 +36,7 @@ from ...model.files import check_target
 from ...model.option_error import OptionError
 from ..certificates.certificate import certificate_of, now, write_certificate
 from ..certificates.certify import certify
+from ..milp.backends import backend_class
 from ..result import Result
 from ..status import Status
 from ..step import OnStep
@@ -149,6 +150,9 @@ def solve(
 
 def run(instance: Instance, job: Task) -> Result:
     """Run a validated task (steps 2 to 4 of the module docstring)."""
+    backend = job.options.get("backend")
+    if backend is not None:  # its library may be a missing extra: said before any work
+        backend_class(backend)
     began = time.perf_counter()
     given_incumbents(instance, job)
     legs = legs_of(instance, job)

@@ -65,11 +65,13 @@ def test_needs_names_the_extra_and_leaves_other_import_errors_alone():
         (["ortools"], ["solve", "dataset1", "--method", "milp", "--backend", "ortools-cpsat"],
          "ortools"),
         (["cvxpy"], ["solve", "dataset1", "--method", "milp", "--backend", "cvxpy"], "cvxpy"),
+        (["cvxpy"], ["solve", "dataset1", "--method", "certify", "--backend", "cvxpy"], "cvxpy"),
     ],
 )  # fmt: skip
 def test_a_missing_extra_is_one_line_and_exit_2(modules, argv, extra, tmp_path, processes):
-    """Without its extra a feature ends with exit 2 and one line naming the extra; nothing is
-    written and no traceback is printed."""
+    """Without its extra a feature ends with exit 2 and one line naming the extra, before any
+    work (no progress line, not even certify's label-setting half): nothing is written and no
+    traceback is printed."""
     argv = [a.replace("{tmp}", str(tmp_path)) for a in argv]
     done = processes.run(
         [sys.executable, "-c", blocked(*modules), *argv],
@@ -99,3 +101,28 @@ def test_the_core_solve_needs_no_extra(tmp_path, processes):
         outputs.append(done.stdout)
     assert "certified: label and milp agree on every point" in outputs[0]
     assert "certificate: every checked claim holds" in outputs[1]
+
+
+def test_the_python_api_names_the_missing_extra(processes):
+    """``uavplan.solve`` with a backend whose library is missing raises MissingExtra (an
+    ImportError), and so does a figure's function without matplotlib."""
+    code = (
+        "import sys\n"
+        "sys.modules['cvxpy'] = sys.modules['matplotlib'] = None\n"
+        "import uavplan\n"
+        "from uavplan.model.extras import MissingExtra\n"
+        "inst = uavplan.load('dataset1')\n"
+        "for call in (lambda: uavplan.solve(inst, method='certify', backend='cvxpy'),\n"
+        "             lambda: __import__('uavplan.plotting').plotting.plot_paths):\n"
+        "    try:\n"
+        "        call()\n"
+        "    except MissingExtra as exc:\n"
+        "        print(exc.extra, exc)\n"
+    )
+    out = processes.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines() == [
+        "cvxpy backend cvxpy: needs cvxpy, which is not installed (pip install 'uavplan[cvxpy]')",
+        "plot uavplan.plotting.plot_paths: needs matplotlib, which is not installed "
+        "(pip install 'uavplan[plot]')",
+    ]
