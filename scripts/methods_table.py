@@ -1,22 +1,31 @@
-"""Write docs/methods.md from the registry: every problem's methods, objectives and options.
+"""Write docs/methods.md and uavplan.solve's Parameters section from the registry.
 
-    .venv/bin/python scripts/methods_table.py            # rewrite docs/methods.md
-    .venv/bin/python scripts/methods_table.py --check    # exit 1 if it differs (as the suite does)
+    .venv/bin/python scripts/methods_table.py            # rewrite both
+    .venv/bin/python scripts/methods_table.py --check    # exit 1 if either differs (the suite)
 
-The page is generated, never edited by hand, so it cannot drift from what the package solves.
+The page lists every problem's methods, objectives and options; the docstring of
+:func:`uavplan.solve` (``solvers/pipeline/solve.py``) every keyword, with its type, accepted
+values and default (:mod:`uavplan.solvers.pipeline.docstring`). Both are generated, never edited
+by hand, so neither can drift from what the package accepts.
 """
 
 from __future__ import annotations
 
 import argparse
+import inspect
 import sys
 from pathlib import Path
 
 from uavplan.model.files import atomic_path
-from uavplan.solvers.pipeline import registry
+from uavplan.solvers.pipeline import docstring, registry
 from uavplan.solvers.pipeline.options import OPTIONS
+from uavplan.solvers.pipeline.solve import solve
 
-PAGE = Path(__file__).resolve().parents[1] / "docs" / "methods.md"
+ROOT = Path(__file__).resolve().parents[1]
+PAGE = ROOT / "docs" / "methods.md"
+SOLVE = ROOT / "solvers" / "pipeline" / "solve.py"
+_HEAD = "    Parameters\n    ----------\n"
+_TAIL = "\n    Returns\n"
 
 
 def _names(values: object) -> str:
@@ -50,11 +59,12 @@ def _certifiers() -> list[str]:
 
 def _options() -> list[str]:
     rows = [
-        "| option | CLI flag | values | default | what it is | used by |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "| option | CLI flag | type | values | default | what it is | used by |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
     ]
     for o in OPTIONS.values():
-        values = ", ".join(o.choices) if o.choices else "see its check"
+        kind = f"`{o.check.annotation}`"
+        values = o.check.values()
         default = "—" if o.default is None else f"`{o.default}`"
         flag = f"`{o.flag}`" if o.flag else "—"
         users = registry.users(o.name)
@@ -63,7 +73,9 @@ def _options() -> list[str]:
             if o.name in registry.COMMON
             else (", ".join(f"Problem {p}" for p in users) or "—")
         )
-        rows.append(f"| `{o.name}` | {flag} | {values} | {default} | {o.summary} | {used} |")
+        rows.append(
+            f"| `{o.name}` | {flag} | {kind} | {values} | {default} | {o.summary} | {used} |"
+        )
     return rows
 
 
@@ -93,21 +105,36 @@ def render() -> str:
     return "\n".join(lines)
 
 
+def solve_source() -> str:
+    """``solve.py`` with the Parameters section of :func:`uavplan.solve` written anew."""
+    text = SOLVE.read_text(encoding="utf-8")
+    start = text.index(_HEAD)
+    end = text.index(_TAIL, start)
+    section = docstring.parameters(list(inspect.signature(solve).parameters))
+    indented = "".join(f"    {line}" if line.strip() else line for line in section.splitlines(True))
+    return text[:start] + indented.rstrip("\n") + text[end:]
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--check", action="store_true", help="compare instead of writing")
     args = parser.parse_args()
-    text = render()
+    outputs = {PAGE: render(), SOLVE: solve_source()}
     if args.check:
-        if not PAGE.exists() or PAGE.read_text(encoding="utf-8") != text:
-            print(
-                f"{PAGE} differs from the registry: run scripts/methods_table.py", file=sys.stderr
-            )
-            return 1
+        for path, text in outputs.items():
+            if not path.exists() or path.read_text(encoding="utf-8") != text:
+                print(
+                    f"{path} differs from the registry: run scripts/methods_table.py",
+                    file=sys.stderr,
+                )
+                return 1
         return 0
-    with atomic_path(PAGE) as tmp:
-        Path(tmp).write_text(text, encoding="utf-8")
-    print(f"written {PAGE}")
+    for path, text in outputs.items():
+        if path.read_text(encoding="utf-8") == text:
+            continue
+        with atomic_path(path) as tmp:
+            Path(tmp).write_text(text, encoding="utf-8")
+        print(f"written {path}")
     return 0
 
 

@@ -13,15 +13,15 @@ it runs anything (:func:`uavplan.cli.parser.refuse_out_of_range`).
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from ...model.accepted_input import MAX_RADIUS
 from ...model.generator import MAX_SIDE_KM, MAX_ZONES
-from ...model.quoting import quote
 from ...model.reliability import MAX_FLIGHTS
+from .accepts import Accepts, Callback, InstanceOf, Interval, Numbers, OneOf, Paths
+
+__all__ = ["COMMAND_OPTIONS", "OPTIONS", "Interval", "Option"]
 
 BACKEND_NAMES = ("highs", "ortools-scip", "ortools-cpsat", "cvxpy")
 """MILP backends (:mod:`uavplan.solvers.milp.backends`)."""
@@ -50,89 +50,6 @@ MAX_POPULATION, MAX_GENERATIONS, MAX_SEEDS = 1_000_000, 1_000_000_000, 100_000
 and number of seeds a command runs: beyond them a run could only exhaust the machine."""
 
 
-# ----------------------------------------------------------------------------- validators
-
-
-def _number(value: Any) -> bool:
-    return not isinstance(value, bool) and isinstance(value, (int, float))
-
-
-def _integer(value: Any) -> bool:
-    return not isinstance(value, bool) and isinstance(value, int)
-
-
-@dataclass(frozen=True)
-class Interval:
-    """The numbers from ``low`` to ``high`` (``None``: unbounded that way), as a check.
-
-    Attributes
-    ----------
-    integer
-        Whether only integers are accepted (else any finite number; never a boolean).
-    low, high
-        The ends; each belongs to the interval unless ``open_low`` / ``open_high``.
-    noun
-        What a value must be, in a refusal that names the end it passed: ``must be an
-        integer >= 3, got 0``; ``None``: ``must be at least 1, got 0``.
-    what
-        The whole refusal instead, e.g. ``must be a positive number of seconds``.
-    """
-
-    integer: bool
-    low: float | None = None
-    high: float | None = None
-    open_low: bool = False
-    open_high: bool = False
-    noun: str | None = None
-    what: str | None = None
-
-    def __call__(self, value: Any) -> str | None:
-        """Why ``value`` is refused, or ``None``."""
-        if self.integer:
-            ok = _integer(value) or (hasattr(value, "__index__") and not isinstance(value, bool))
-        else:
-            ok = _number(value) and math.isfinite(value)
-        if not ok:
-            return f"{self.words()}, got {quote(value)}"
-        if self.low is not None and not (value > self.low if self.open_low else value >= self.low):
-            return f"{self.words(high=False)}, got {quote(value)}"
-        if self.high is not None and not (
-            value < self.high if self.open_high else value <= self.high
-        ):
-            return f"{self.words(low=False)}, got {quote(value)}"
-        return None
-
-    def words(self, *, low: bool = True, high: bool = True) -> str:
-        """What the interval accepts, as a refusal says it: the ``low`` end, the ``high``
-        end, or both (the default)."""
-        if self.what is not None:
-            return self.what
-        ends = []
-        if low and self.low is not None:
-            ends.append(
-                (
-                    ">" if self.open_low else ">=",
-                    "more than" if self.open_low else "at least",
-                    self.low,
-                )
-            )
-        if high and self.high is not None:
-            ends.append(
-                (
-                    "<" if self.open_high else "<=",
-                    "less than" if self.open_high else "at most",
-                    self.high,
-                )
-            )
-        if self.noun is None:
-            return "must be " + " and ".join(f"{word} {_shown(end)}" for _, word, end in ends)
-        return f"must be {self.noun} " + " and ".join(f"{op} {_shown(end)}" for op, _, end in ends)
-
-
-def _shown(end: float) -> str:
-    return str(int(end)) if float(end).is_integer() and abs(end) < 1e15 else f"{end:g}"
-
-
 def _at_least(least: int, noun: str | None, most: int | None = None) -> Interval:
     return Interval(True, least, most, noun=noun)
 
@@ -141,39 +58,9 @@ _positive_seconds = Interval(False, 0.0, open_low=True, what="must be a positive
 _open_unit = Interval(
     False, 0.0, 1.0, open_low=True, open_high=True, what="α must lie strictly between 0 and 1"
 )
-
-
-def _weights(value: Any) -> str | None:
-    ok = isinstance(value, Sequence) and len(value) == 3
-    if not (ok and all(_number(q) and math.isfinite(q) and q >= 0 for q in value)):
-        return f"expected three numbers >= 0 as Q1,Q2,Q3, got {quote(value)}"
-    return None
-
-
-def _paths(value: Any) -> str | None:
-    if isinstance(value, (str, bytes)) or not isinstance(value, Sequence):
-        return "expected a list of paths, each a list of point numbers"
-    for path in value:
-        if isinstance(path, (str, bytes)) or not isinstance(path, Sequence):
-            return "expected a list of paths, each a list of point numbers"
-        if not all(
-            _integer(p) or (hasattr(p, "__index__") and not isinstance(p, bool)) for p in path
-        ):
-            return f"path {quote(list(path))}: point numbers must be integers"
-    return None
-
-
-def _instance_of(kind: str) -> Callable[[Any], str | None]:
-    def check(value: Any) -> str | None:
-        if type(value).__name__ != kind:
-            return f"expected a {kind} object, got {type(value).__name__}"
-        return None
-
-    return check
-
-
-def _callable(value: Any) -> str | None:
-    return None if callable(value) else "expected a function of one argument"
+_weights = Numbers(
+    ("q1", "q2", "q3"), Interval(False, 0.0), "expected three numbers >= 0 as Q1,Q2,Q3"
+)
 
 
 # ----------------------------------------------------------------------------- the table
@@ -190,9 +77,8 @@ class Option:
     summary
         One line for help and docs.
     check
-        Returns why a value is refused, or ``None``.
-    choices
-        The values it can take, if it is a choice (methods may allow fewer).
+        What it accepts (:mod:`.accepts`): called with a value, it returns why the value is
+        refused, or ``None``; its ``values()`` say the same for the docs.
     default
         Its value when not given (``None``: computed by the method, as ``summary`` says).
     flag
@@ -202,16 +88,18 @@ class Option:
 
     name: str
     summary: str
-    check: Callable[[Any], str | None] | None = None
-    choices: tuple[str, ...] = ()
+    check: Accepts
     default: Any = None
     flag: str | None = None
 
+    @property
+    def choices(self) -> tuple[str, ...]:
+        """The names it can take, if it is a choice (methods may allow fewer); else ``()``."""
+        return self.check.choices if isinstance(self.check, OneOf) else ()
+
     def refuse(self, value: Any) -> str | None:
         """Why ``value`` is refused, or ``None`` if it is valid."""
-        if self.choices and value not in self.choices:
-            return f"expected one of {', '.join(self.choices)}, got {quote(value)}"
-        return self.check(value) if self.check is not None else None
+        return self.check(value)
 
 
 OPTIONS: dict[str, Option] = {
@@ -219,28 +107,30 @@ OPTIONS: dict[str, Option] = {
     for o in (
         Option("time_limit", "wall-clock seconds for the whole call", _positive_seconds,
                flag="--time-limit"),
-        Option("progress", "called with one-line progress messages", _callable),
+        Option("progress", "called with one-line progress messages",
+               Callback("message", "str")),
         Option("on_step", "called with each step of an ε-constraint sweep (k of n, incumbent, "
-               "bound, gap, the points proved so far)", _callable),
-        Option("backend", "MILP solver", choices=BACKEND_NAMES, default="highs",
+               "bound, gap, the points proved so far)",
+               Callback("step", "Step")),
+        Option("backend", "MILP solver", OneOf(BACKEND_NAMES), default="highs",
                flag="--backend"),
         Option("formulation", "MILP formulation: big-m (the paper's), arc-flow "
                "(strengthened) or arc-pair (arc-flow with the arc-pair relaxation's bounds)",
-               choices=FORMULATION_NAMES, default="arc-pair",
+               OneOf(FORMULATION_NAMES), default="arc-pair",
                flag="--formulation"),
         Option("start", "first incumbents: none, greedy (the method's own beam search), label "
-               "(label-setting's front), astar or ga (a heuristic's paths)", choices=STARTS,
+               "(label-setting's front), astar or ga (a heuristic's paths)", OneOf(STARTS),
                default="greedy", flag="--start"),
         Option("warm", "how a MILP uses incumbents: cutoff, hint (MIP start) or off",
-               choices=WARM, default="cutoff", flag="--warm"),
+               OneOf(WARM), default="cutoff", flag="--warm"),
         Option("preference", "preference α in (0, 1) of Eq. 14, the weight of the length",
                _open_unit, flag="--preference"),
         Option("incumbents", "feasible paths (point numbers, A to B) known in advance",
-               _paths, default=()),
+               Paths(), default=()),
         Option("turning", "Problem 2's turning radius, heading at A and model (default: the "
-               "instance's radius, free heading, geometric)", _instance_of("Turning")),
+               "instance's radius, free heading, geometric)", InstanceOf("Turning")),
         Option("reliability", "Problem 3's success probability and failure cap (default: the "
-               "instance's)", _instance_of("Reliability")),
+               "instance's)", InstanceOf("Reliability")),
         Option("budget", "at most K corrections (default: the fewest possible for "
                "max-probability, the cheapest probability-1 budget for tradeoff, none for "
                "prob1)", _at_least(0, "a number of corrections"), flag="--budget"),
@@ -250,7 +140,8 @@ OPTIONS: dict[str, Option] = {
                default=GA_GENERATIONS, flag="--generations"),
         Option("population", "GA population size", _at_least(3, "an integer", MAX_POPULATION),
                default=GA_POPULATION, flag="--population"),
-        Option("on_generation", "GA: called with each generation's statistics", _callable),
+        Option("on_generation", "GA: called with each generation's statistics",
+               Callback("generation", "Generation")),
         Option("weights", "(q1, q2, q3) of the improved sparse A*'s cost q1·R + q2·S + q3·h",
                _weights, default=ASTAR_WEIGHTS, flag="--weights"),
         Option("max_labels", "labels the Problem 2 label enumeration may create",

@@ -22,6 +22,7 @@ from typing import Any
 
 from ...model.option_error import OptionError
 from ...model.quoting import quote
+from .accepts import did_you_mean
 
 PROBLEMS = (1, 2, 3)
 """Problem 1: straight legs; 2: a minimum turning radius; 3: unreliable corrections."""
@@ -200,7 +201,10 @@ def _no_such_method(problem: int, name: str) -> str:
     if elsewhere and name not in known:
         where = " and ".join(f"Problem {p}" for p in elsewhere)
         return f"{name} solves {where} only (Problem {problem} takes {', '.join(known)})"
-    return f"unknown method {quote(name)} (Problem {problem} takes {', '.join(known)})"
+    return (
+        f"unknown method {quote(name)} (Problem {problem} takes {', '.join(known)})"
+        + did_you_mean(name, known)
+    )
 
 
 def default_method(problem: int, objective: str | None) -> str:

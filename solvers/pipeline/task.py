@@ -19,6 +19,7 @@ from ...model.option_error import OptionError, only_for_problem
 from ...model.quoting import quote
 from ...model.reliability import default_reliability
 from ...model.turning import default_turning
+from .accepts import did_you_mean
 from .options import GA_PREFERENCE, OPTIONS
 from .registry import (
     CERTIFY,
@@ -109,7 +110,7 @@ def make_task(
     given = {k: v for k, v in given.items() if v is not None}
     unknown = [k for k in given if k not in OPTIONS]
     if unknown:
-        raise OptionError(unknown[0], "no such option")
+        raise OptionError(unknown[0], "no such option" + did_you_mean(unknown[0], [*OPTIONS]))
     objective = _objective(problem, method, objective)
     method = default_method(problem, objective) if method is None else method
     if method != CERTIFY:
@@ -139,7 +140,10 @@ def _objective(problem: int, method: str | None, objective: str | None) -> str |
     if objective is None:
         return None
     if objective not in OBJECTIVES:
-        raise OptionError("objective", f"unknown objective {quote(objective)}")
+        raise OptionError(
+            "objective",
+            f"unknown objective {quote(objective)}" + did_you_mean(objective, [*OBJECTIVES]),
+        )
     allowed = P3_OBJECTIVES if problem == 3 else P12_OBJECTIVES
     if objective not in allowed:
         where = "Problem 3" if objective in P3_OBJECTIVES else "Problems 1 and 2"

@@ -22,6 +22,7 @@ from ..model.io import REQUIRED_PARAMETERS
 from ..model.parameters import parameter_issue
 from ..solvers.milp.export import EXPORT_OBJECTIVES, EXPORT_PROBLEMS
 from ..solvers.pipeline import registry
+from ..solvers.pipeline.accepts import Rule
 from ..solvers.pipeline.options import (
     COMMAND_OPTIONS,
     GA_GENERATIONS,
@@ -120,7 +121,9 @@ def declared_files(
 
 
 def _parameter(name: str) -> Option:
-    return Option(name, f"the parameter {name}", lambda value: parameter_issue(name, value))
+    words = f"the range of {name} (model.parameters.RANGES)"
+    check = Rule("float", words, lambda value: parameter_issue(name, value))
+    return Option(name, f"the parameter {name}", check)
 
 
 NUMBERS: dict[str, Option] = {

@@ -116,3 +116,54 @@ def test_the_public_solve_is_the_pipeline():
     from uavplan.solvers.pipeline.solve import solve as pipeline_solve
 
     assert uavplan.solve is pipeline_solve
+
+
+@pytest.mark.parametrize(
+    ("typo", "meant"),
+    [("methd", "method"), ("objectve", "objective"), ("time_limt", "time_limit"),
+     ("incumbent", "incumbents"), ("max_node", "max_nodes")],
+)  # fmt: skip
+def test_a_misspelt_keyword_names_the_keyword_meant(dataset2, typo, meant):
+    """A keyword solve does not take is a TypeError that names the closest one it does."""
+    with pytest.raises(TypeError, match=rf"unexpected keyword argument '{typo}'; did you mean "
+                                         rf"'{meant}'\?"):  # fmt: skip
+        uavplan.solve(dataset2, **{typo: "label"})
+
+
+def test_a_keyword_like_no_other_is_refused_without_a_guess(dataset2):
+    """A keyword far from every one solve takes is refused, with no keyword suggested."""
+    with pytest.raises(TypeError) as refused:
+        uavplan.solve(dataset2, colour="red")
+    assert "colour" in str(refused.value) and "did you mean" not in str(refused.value)
+
+
+@pytest.mark.parametrize(
+    ("call", "option", "meant"),
+    [
+        (dict(method="lable"), "method", "label"),
+        (dict(problem=3, method="outcome-lable"), "method", "outcome-label"),
+        (dict(objective="paretto"), "objective", "pareto"),
+        (dict(method="milp", backend="higs"), "backend", "highs"),
+        (dict(method="milp", formulation="bigm"), "formulation", "big-m"),
+        (dict(method="milp", start="gredy"), "start", "greedy"),
+        (dict(method="milp", warm="hnt"), "warm", "hint"),
+    ],
+)
+def test_a_misspelt_choice_names_the_value_meant(dataset2, call, option, meant):
+    """A misspelt method, objective or choice of an option is an OptionError naming the option
+    and the closest accepted value."""
+    with pytest.raises(OptionError) as refused:
+        uavplan.solve(dataset2, **call)
+    assert refused.value.option == option
+    assert refused.value.reason.endswith(f"; did you mean '{meant}'?"), refused.value.reason
+
+
+def test_keyword_checking_keeps_the_signature():
+    """The checked solve shows its own signature and docstring (for help() and the docs)."""
+    import inspect
+
+    from uavplan.solvers.pipeline.options import OPTIONS
+
+    keywords = inspect.signature(uavplan.solve).parameters
+    assert set(OPTIONS) <= set(keywords) and "instance" in keywords
+    assert uavplan.solve.__doc__.startswith("Solve ``instance``")
