@@ -10,7 +10,8 @@ text (``nitpick_ignore_regex`` below), and every other reference must resolve.
 Generated parts:
 
 * the CLI reference, from ``uavplan.cli.parser.build_parser()`` (``_ext/cli_reference.py``);
-* the API reference, by autosummary from the docstrings (``api.md``);
+* the API reference, by autosummary from the docstrings (``api.md``), each signature with its
+  annotations and each class's attributes typed from theirs (``_ext/typed_attributes.py``);
 * ``methods.md``, by ``scripts/methods_table.py`` from the registry (checked by the suite);
 * the benchmark tables, from the CSV files the benchmark scripts write into ``data/``;
 * the notebooks, executed through jupyter-cache in ``build/jupyter_cache``, which
@@ -42,6 +43,7 @@ extensions = [
     "myst_nb",
     "cli_reference",
     "package_refs",
+    "typed_attributes",
 ]
 
 exclude_patterns = ["notebooks/README.md", "data"]
@@ -60,7 +62,10 @@ nitpick_ignore_regex = [
 ]
 
 autosummary_generate = True
-autodoc_typehints = "none"  # numpydoc's sections state the types
+# Signatures show the annotations (a type checker's), written short: ``Instance``, not
+# ``uavplan.model.instance.Instance`` (package_refs.py links each to its page).
+autodoc_typehints = "signature"
+autodoc_typehints_format = "short"
 autodoc_member_order = "bysource"
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False

@@ -30,6 +30,8 @@ class HeuristicResult:
         Seconds, from the loaded instance to the checked path.
     iterations
         Generations (GA) or node expansions (A*).
+    seed
+        The GA's random seed (``None`` for A*).
     history
         GA only: one row per generation (``generation``, ``best_fitness``, ``mean_fitness``,
         ``best_cost``, ``best_feasible_cost``, ``feasible_share``, ``seconds``).

@@ -19,6 +19,11 @@ class InstanceError(ValueError):
         The field at fault (``"x"``, ``"kind"``, ``"theta"``, ...), or ``None``.
     """
 
+    source: str
+    message: str
+    row: int | None
+    field: str | None
+
     def __init__(
         self, source: str, message: str, row: int | None = None, field: str | None = None
     ) -> None:

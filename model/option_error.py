@@ -19,6 +19,9 @@ class OptionError(ValueError):
         What is wrong, in words the command line repeats after its flag.
     """
 
+    option: str
+    reason: str
+
     def __init__(self, option: str, reason: str) -> None:
         self.option, self.reason = option, reason
         super().__init__(f"{option}: {reason}")

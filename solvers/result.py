@@ -32,8 +32,10 @@ class FrontPoint:
 
     Attributes
     ----------
-    corrections, length
-        The two objectives, as measured by the checker (length in metres).
+    corrections
+        The number of corrections, the first objective, as the checker counts them.
+    length
+        The length (m), the second objective, as the checker measures it.
     path
         Point numbers from A to B.
     status
@@ -41,6 +43,9 @@ class FrontPoint:
         method), ``FEASIBLE`` or ``TIME_LIMIT`` if only a bound is known.
     bound
         Best proved lower bound (m) on the length with at most ``corrections`` corrections.
+    report
+        The checker's report of the path (:func:`uavplan.check`): its legs, errors and, in
+        Problem 3, its probability.
     lower_bound
         Problem 2 only: the Problem 1 optimum with at most ``corrections`` corrections, the
         chord relaxation's bound on the flown length.
@@ -104,17 +109,34 @@ class Result:
 
     Attributes
     ----------
+    instance
+        The instance's name.
+    method
+        The method that solved it (``certify`` for the two that must agree).
+    objective
+        The objective solved (a heuristic's: its own label).
+    front
+        The answer: the front's points sorted by corrections (one point for a single-point
+        objective or a heuristic; empty when no path was found).
     status
         ``OPTIMAL`` if every front point is proved and the front is complete, ``TIME_LIMIT`` if
         the time limit stopped the method, ``INFEASIBLE`` if no path exists (see ``reason``);
         a heuristic reports ``FEASIBLE``, or ``NOT_FOUND`` when it found no path (which proves
         nothing about the instance); so does a Problem 2 enumeration stopped by its label or
         sequence limit.
+    runtime
+        Wall-clock seconds of the solve.
+    reason
+        Why no front was found or proved (the unreachable limit, the limit hit), or ``None``.
     stats
         Method-specific counters (labels, nodes, solves).
     problem
         1, or 2 with ``turning`` the settings the front was flown under, or 3 with
         ``reliability`` the correction model.
+    turning
+        Problem 2: the turning settings the front was flown under (else ``None``).
+    reliability
+        Problem 3: the correction model the probabilities are of (else ``None``).
     provers
         The exact methods whose proofs the optimal points carry (default: ``method``, or
         label and milp for ``certify``).

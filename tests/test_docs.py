@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
+import inspect
 import re
 from pathlib import Path
+
+import pytest
 
 import uavplan
 from uavplan.cli import COMMANDS
@@ -47,3 +51,63 @@ def test_every_public_name_has_an_api_entry():
     listed = set(re.findall(r"^   ([A-Za-z_][\w.]*)$", text, flags=re.M))
     missing = sorted(set(uavplan.__all__) - listed)
     assert not missing, f"not in docs/api.rst: {missing}"
+
+
+def _extension(name: str):
+    spec = importlib.util.spec_from_file_location(name, DOCS / "_ext" / f"{name}.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _api_objects():
+    """Every object docs/api.rst lists, by its name on the site."""
+    out, module = {}, "uavplan"
+    for line in (DOCS / "api.rst").read_text(encoding="utf-8").splitlines():
+        current = re.match(r"\.\. currentmodule:: (\S+)", line)
+        if current:
+            module = current.group(1)
+            continue
+        entry = re.match(r"^   ([A-Za-z_][\w.]*)$", line)
+        if not entry:
+            continue
+        *parents, name = f"{module}.{entry.group(1)}".split(".")
+        out[f"{module}.{entry.group(1)}"] = getattr(
+            importlib.import_module(".".join(parents)), name
+        )
+    return out
+
+
+def test_every_public_attribute_of_a_documented_class_is_described():
+    """Each public field of each class of the API reference (dataclass field, annotated
+    attribute, enumeration member) has a description in its docstring, which the site lists
+    with its annotation as the type."""
+    pytest.importorskip("sphinx")
+    typed = _extension("typed_attributes")
+    classes = {k: v for k, v in _api_objects().items() if inspect.isclass(v)}
+    assert len(classes) > 20
+    missing = {
+        name: typed.undocumented(cls, inspect.getdoc(cls).splitlines())
+        for name, cls in classes.items()
+    }
+    assert not {k: v for k, v in missing.items() if v}
+
+
+def test_result_front_and_runtime_are_typed_attributes():
+    """The site's Attributes section of Result lists front and runtime with their types."""
+    pytest.importorskip("sphinx")
+    typed = _extension("typed_attributes")
+    lines = typed.typed_attributes(uavplan.Result, inspect.getdoc(uavplan.Result).splitlines())
+    assert "front : list[FrontPoint]" in lines and "runtime : float" in lines
+    assert "corrections : int" in typed.typed_attributes(
+        uavplan.FrontPoint, inspect.getdoc(uavplan.FrontPoint).splitlines()
+    )
+    assert lines.count("Attributes") == 1
+
+
+def test_the_reference_shows_the_annotations():
+    """docs/conf.py shows each signature's annotations (they are the types' one source)."""
+    text = (DOCS / "conf.py").read_text(encoding="utf-8")
+    assert re.search(r'^autodoc_typehints = "signature"$', text, flags=re.M)
+    assert '"typed_attributes"' in text

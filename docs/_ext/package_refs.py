@@ -10,12 +10,17 @@ it):
   ``uavplan.solvers.result.Result``), the reference links to that page;
 * if it exists but is internal (not on the site), it is set as code, without a link;
 * if no such object exists, the reference is left unresolved, and ``-n -W`` fails the build.
+
+A bare name in a signature that no module or class around it holds (an annotation whose name
+is imported for type checking only, ``zones: tuple[Zone, ...]``) is the package's one object
+of that name, when it has exactly one, or else the one its page's object's module holds.
 """
 
 from __future__ import annotations
 
 import importlib
 import inspect
+import sys
 from typing import Any
 
 from docutils import nodes
@@ -61,6 +66,19 @@ def _candidates(target: str, module: str | None, cls: str | None) -> list[str]:
     return names
 
 
+def _defined_once(target: str) -> str | None:
+    """The name of the package's one object called ``target`` (a bare name), or ``None``."""
+    if "." in target:
+        return None
+    found: dict[int, str] = {}
+    for name, module in list(sys.modules.items()):
+        if (name == PACKAGE or name.startswith(PACKAGE + ".")) and hasattr(module, target):
+            obj = getattr(module, target)
+            if not inspect.ismodule(obj):
+                found.setdefault(id(obj), f"{name}.{target}")
+    return next(iter(found.values())) if len(found) == 1 else None
+
+
 def _documented(env: Any) -> dict[int, str]:
     cache = getattr(env, "_package_refs_documented", None)
     if cache is None:
@@ -84,7 +102,13 @@ def _missing_reference(app: Any, env: Any, node: Any, contnode: Any) -> Any:
     names += [
         f"{'.'.join(written_in[:i])}.{target.lstrip('.')}" for i in range(len(written_in), 0, -1)
     ]
-    for name in names:
+    # an autosummary page's signature is read in the module of the object the page documents
+    page = _locate(str(node.get("refdoc", "")).rpartition("/")[2])
+    home = page.__name__ if inspect.ismodule(page) else getattr(page, "__module__", None)
+    if isinstance(home, str):
+        names.append(f"{home}.{target}")
+    once = _defined_once(target)
+    for name in [*names, *([once] if once else [])]:
         if not (name.startswith(PACKAGE + ".") or name == PACKAGE):
             continue
         obj = _locate(name)

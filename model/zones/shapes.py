@@ -73,7 +73,19 @@ def _name(value: object) -> str:
 
 @dataclass(frozen=True)
 class Sphere:
-    """A ball of the given centre and radius (m); its interior is a no-fly zone."""
+    """A ball of the given centre and radius (m); its interior is a no-fly zone.
+
+    Attributes
+    ----------
+    x, y, z
+        The centre (m).
+    radius
+        The radius (m), positive.
+    name
+        A name for messages and reports (may be empty).
+    shape
+        ``"sphere"``: the shape's name in the own format's zone lines.
+    """
 
     x: float
     y: float
@@ -109,6 +121,19 @@ class Cylinder:
     """A vertical cylinder: axis at ``(x, y)``, radius, from ``bottom`` to ``top`` (m).
 
     ``bottom`` may be ``-inf`` and ``top`` ``inf`` (the default: a column of unbounded height).
+
+    Attributes
+    ----------
+    x, y
+        The axis (m).
+    radius
+        The radius (m), positive.
+    bottom, top
+        The lowest and highest z of the cylinder (m).
+    name
+        A name for messages and reports (may be empty).
+    shape
+        ``"cylinder"``: the shape's name in the own format's zone lines.
     """
 
     x: float
@@ -153,7 +178,19 @@ class Cylinder:
 
 @dataclass(frozen=True)
 class Box:
-    """An axis-aligned box from ``(xmin, ymin, zmin)`` to ``(xmax, ymax, zmax)`` (m)."""
+    """An axis-aligned box from ``(xmin, ymin, zmin)`` to ``(xmax, ymax, zmax)`` (m).
+
+    Attributes
+    ----------
+    xmin, ymin, zmin
+        The lowest corner (m).
+    xmax, ymax, zmax
+        The highest corner (m).
+    name
+        A name for messages and reports (may be empty).
+    shape
+        ``"box"``: the shape's name in the own format's zone lines.
+    """
 
     xmin: float
     ymin: float

@@ -87,8 +87,10 @@ class ModelFile:
         The file.
     instance, problem, formulation, objective
         What the model is of.
-    budget, preference
-        At most ``budget`` corrections (``None``: any number); α of Eq. 14 (``weighted``).
+    budget
+        At most ``budget`` corrections (``None``: any number).
+    preference
+        α of Eq. 14 (the ``weighted`` objective; else ``None``).
     failure_cap
         Problem 3's cap of the all-fail flight (``None``: Problem 1's model).
     margin

@@ -194,7 +194,28 @@ PARAMS_KEYS: dict[str, Check] = {
 
 @dataclass(frozen=True)
 class Run:
-    """One cell of the grid: everything a worker needs, and nothing it must share."""
+    """One cell of the grid: everything a worker needs, and nothing it must share.
+
+    Attributes
+    ----------
+    instance
+        The instance's name in the grid.
+    source
+        The bundled name or file it is read from (``None``: it is generated).
+    generate
+        The settings of :func:`uavplan.generate` it is drawn with (``None``: it is read).
+    method
+        The method that solves it.
+    seed
+        A heuristic's seed (``None`` for an exact method).
+    objective
+        The objective.
+    time_limit
+        The run's time limit (s), or ``None``.
+    library
+        A library instance's name: it is drawn by the library, and its gaps are measured
+        against the library's stored front (nothing is solved to measure them).
+    """
 
     instance: str
     source: str | None
@@ -204,8 +225,6 @@ class Run:
     objective: str
     time_limit: float | None
     library: str | None = None
-    """A library instance's name: it is drawn by the library, and its gaps are measured
-    against the library's stored front (nothing is solved to measure them)."""
 
     @property
     def key(self) -> tuple[str, str, str]:

@@ -65,7 +65,25 @@ class LibraryError(ValueError):
 
 @dataclass(frozen=True)
 class Definition:
-    """One library instance: the settings :func:`uavplan.generate` draws it from."""
+    """One library instance: the settings :func:`uavplan.generate` draws it from.
+
+    Attributes
+    ----------
+    name
+        The instance's name in the library.
+    params
+        The name of its parameters in :data:`uavplan.DATASET_PARAMETERS`.
+    area_km
+        The sides of the area (km).
+    density
+        Correction points per km².
+    vertical_share, unreliable_share
+        The shares of vertical and of unreliable correction points.
+    zones
+        The number of no-fly zones.
+    seed
+        The generator's seed.
+    """
 
     name: str
     params: str

@@ -75,7 +75,17 @@ density, where it takes about 15 s; at 1 000 km it does not finish within minute
 
 @dataclass(frozen=True)
 class StoredPoint:
-    """One point of a stored front: its corrections, length (m) and path."""
+    """One point of a stored front: its corrections, length (m) and path.
+
+    Attributes
+    ----------
+    corrections
+        The number of corrections.
+    length
+        The path's length (m), as the checker measures it.
+    path
+        Point numbers from A to B.
+    """
 
     corrections: int
     length: float
@@ -87,6 +97,21 @@ class StoredFront:
     """A certified front of one instance and problem, as the library stores it.
 
     ``points`` are sorted by corrections; empty when the instance was proved to have no path.
+
+    Attributes
+    ----------
+    instance
+        The library instance's name.
+    problem
+        The problem the front answers (1, 2 or 3).
+    points
+        The front's points, sorted by corrections.
+    proved_by
+        The exact methods that proved it.
+    version
+        The package version that proved it.
+    sha256
+        The instance's digest, so that a changed generator is caught.
     """
 
     instance: str

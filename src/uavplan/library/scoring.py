@@ -91,7 +91,25 @@ ROW_COLUMNS = (
 
 @dataclass(frozen=True)
 class UserRun:
-    """The paths one run of a user method found on one library instance."""
+    """The paths one run of a user method found on one library instance.
+
+    Attributes
+    ----------
+    method
+        The user method's name.
+    instance
+        The library instance's name.
+    problem
+        The problem it was run on (1, 2 or 3).
+    seed
+        The run's seed, or ``None``.
+    runtime_s
+        The run's time (s), as the run file gives it.
+    paths
+        Every path the run found, each point numbers from A to B (empty: none found).
+    source
+        The run file it was read from.
+    """
 
     method: str
     instance: str
