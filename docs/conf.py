@@ -66,6 +66,7 @@ autosummary_generate = True
 # ``uavplan.model.instance.Instance`` (package_refs.py links each to its page).
 autodoc_typehints = "signature"
 autodoc_typehints_format = "short"
+python_maximum_signature_line_length = 88  # a longer signature: one parameter a line
 autodoc_member_order = "bysource"
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
