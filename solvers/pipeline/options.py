@@ -1,14 +1,16 @@
-"""The options of :func:`uavplan.solve`: keyword, summary, validator, choices and default.
+"""The options of :func:`uavplan.solve`: keyword, summary, accepted values, default and flag.
 
 The registry (:mod:`uavplan.solvers.pipeline.registry`) says which method takes which option; this
-table says what each option is and which values it accepts. The CLI builds its flags from it.
+table says what each option is and which values it accepts. The CLI builds its flags from it,
+and the docs (the methods page, :func:`uavplan.solve`'s Parameters section) are written from it.
 
-A numeric option's accepted values are an :class:`Interval` (scikit-learn's
-``_parameter_constraints`` do the same), which both refuses a value and tells a test where the
-range ends. :data:`COMMAND_OPTIONS` declares, the same way, the numbers the commands take that
-are no option of :func:`uavplan.solve` (``compare --seeds``, ``bench --workers``, ``check
---simulate``); the command line checks every numeric flag against one of the two tables before
-it runs anything (:func:`uavplan.cli.parser.refuse_out_of_range`).
+Each option's accepted values are a declaration of :mod:`.accepts` (scikit-learn's
+``_parameter_constraints`` do the same): a numeric option's an :class:`Interval`, a choice's a
+:class:`~.accepts.OneOf`, ...; the one object refuses a value, says in words what it accepts,
+and tells a test where a range ends. :data:`COMMAND_OPTIONS` declares, the same way, the
+numbers the commands take that are no option of :func:`uavplan.solve` (``compare --seeds``,
+``bench --workers``, ``check --simulate``); the command line checks every numeric flag against
+one of the two tables before it runs anything (:func:`uavplan.cli.parser.refuse_out_of_range`).
 """
 
 from __future__ import annotations
