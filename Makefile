@@ -36,20 +36,18 @@ lint: $(STAMP)
 	cd build/typecheck && $(CURDIR)/$(BIN)/mypy --config-file $(CURDIR)/pyproject.toml -p uavplan
 
 # The site (docs/conf.py): every warning an error, every reference checked (-n), nothing fetched.
-# The notebooks run through jupyter-cache in build/jupyter_cache, which make test fills.
-DOCS_PAGES := generated/uavplan.solve notebooks/1-the-model
-
+# The notebooks run through jupyter-cache in build/jupyter_cache, which make test fills; those
+# not in it run first, a line each (docs/_ext/notebook_cache.py).
 docs: $(STAMP)
 	rm -rf docs/generated  # autosummary's stubs, written anew
 	$(BIN)/sphinx-build -b html -W --keep-going -n -q docs build/docs/html
-	@# Two rendered pages in headless Chromium: no JavaScript or console error, nothing
-	@# loaded off the machine, every figure drawn (exit 2 of the check: no browser, skipped).
-	@for page in $(DOCS_PAGES); do \
-	  $(BIN)/python tests/support/browser.py build/docs/html/$$page.html \
-	    --screenshot build/screenshots/docs-$$(basename $$page).png; rc=$$?; \
-	  if [ $$rc -eq 2 ]; then echo "browser check of $$page skipped: no Chromium"; \
-	  elif [ $$rc -ne 0 ]; then exit $$rc; fi; \
-	done
+	@# Every page in headless Chromium, 1400 px wide: no JavaScript or console error, nothing
+	@# loaded off the machine, every figure drawn, every equation typeset and no raw TeX
+	@# delimiter left; a line per page (exit 2 of the check: no browser, skipped).
+	@$(BIN)/python tests/support/browser.py --site build/docs/html --width 1400 \
+	  --screenshots build/screenshots/docs; rc=$$?; \
+	if [ $$rc -eq 2 ]; then echo "browser check of the site skipped: no Chromium"; \
+	elif [ $$rc -ne 0 ]; then exit $$rc; fi
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache

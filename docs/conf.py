@@ -19,14 +19,13 @@ Generated parts:
 
 from __future__ import annotations
 
+import importlib.util
 import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE / "_ext"))
-
-import jupyter_server_mathjax  # noqa: E402
 
 import uavplan  # noqa: E402
 
@@ -87,19 +86,30 @@ html_theme_options = {
     "footer_start": ["copyright"],
     "footer_end": ["sphinx-version"],
 }
-# The site works offline: MathJax 2 is served from the site itself (jupyter-server-mathjax's
-# copy, a pip package) rather than from a CDN, and the theme's light/dark mode has a default,
-# so that a page opened from disk loads nothing off the machine and logs no console error.
-html_static_path: list[str] = [str(Path(jupyter_server_mathjax.__file__).parent / "static")]
-mathjax_path = "MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"
-# The package ships MathJax 2 with its STIX-Web fonts only (Jupyter's own setting).
-mathjax2_config = {
-    "HTML-CSS": {
-        "availableFonts": [],
-        "preferredFont": None,
-        "imageFont": None,
-        "font": "STIX-Web",
-        "webFont": "STIX-Web",
+# The site works offline: MathJax 3.2 is served from the site itself (the copy of
+# sphinx-mathjax-offline, a pip package whose folder holds MathJax's own components and fonts;
+# its Sphinx extension is not used) rather than from a CDN, and the theme's light/dark mode has
+# a default, so that a page opened from disk loads nothing off the machine and logs no
+# console error.
+_spec = importlib.util.find_spec("sphinx-mathjax-offline")
+if _spec is None or not _spec.submodule_search_locations:
+    raise ImportError("the site needs sphinx-mathjax-offline: pip install -e '.[docs]'")
+MATHJAX = Path(next(iter(_spec.submodule_search_locations))) / "static"
+"""The folder that holds ``mathjax/``, copied into the site's ``_static``."""
+html_static_path: list[str] = [str(MATHJAX)]
+mathjax_path = "mathjax/tex-chtml.js"
+# A MathJax 3 configuration (window.MathJax), for the MathJax 3 the site ships. Sphinx writes
+# each equation as \(...\) or \[...\] in an element of class "math"; MyST marks each Markdown
+# page and notebook "tex2jax_ignore mathjax_ignore", so that a "$" or a "\(" in its prose is
+# left alone, and MathJax typesets inside those pages only the classes MyST names (the "math"
+# elements, which MyST also writes into this configuration: the same value, stated here).
+MATH_CLASSES = "tex2jax_process|mathjax_process|math|output_area"
+myst_mathjax_classes = MATH_CLASSES
+mathjax3_config = {
+    "tex": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]]},
+    "options": {
+        "ignoreHtmlClass": "tex2jax_ignore|mathjax_ignore",
+        "processHtmlClass": MATH_CLASSES,
     },
 }
 html_context = {"default_mode": "light"}

@@ -1,15 +1,21 @@
-"""The site's generated references cover the package: every command and every public name."""
+"""The site's generated references cover the package: every command and every public name;
+and the site's browser check sees an equation left untypeset."""
 
 from __future__ import annotations
 
 import importlib.util
+import json
 import re
 from pathlib import Path
+
+import browser
+import pytest
 
 import uavplan
 from uavplan.cli import COMMANDS
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
+NO_BROWSER = browser.missing()
 
 
 def _cli_reference():
@@ -47,3 +53,60 @@ def test_every_public_name_has_an_api_entry():
     listed = set(re.findall(r"^   ([A-Za-z_][\w.]*)$", text, flags=re.M))
     missing = sorted(set(uavplan.__all__) - listed)
     assert not missing, f"not in docs/api.rst: {missing}"
+
+
+def _page(tmp_path: Path, body: str, head: str = "") -> Path:
+    page = tmp_path / "page.html"
+    page.write_text(f"<!DOCTYPE html><html><head>{head}</head><body>{body}</body></html>")
+    return page
+
+
+@pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
+def test_the_browser_check_sees_raw_delimiters(tmp_path):
+    """A page whose TeX no MathJax typeset fails: each raw \\(, \\[ and $$ of its text is
+    named, and so is the equation Sphinx wrote; the same delimiters in code do not count."""
+    page = _page(
+        tmp_path,
+        r"<p>arrive with \(v \le \alpha_1\)</p><p>then \[h := 0\]</p><p>and $$v < \theta$$</p>"
+        r'<p><span class="math notranslate nohighlight">\(h \le \beta_2\)</span></p>'
+        r"<pre>\(in a code block\) $$</pre><p><code>\[inline code\]</code></p>",
+    )
+    errors = browser.check_page(page)
+    raw = [e for e in errors if e.startswith("raw TeX delimiter")]
+    assert len(raw) == 4, errors
+    for words in (r"\\(v \\le", r"\\[h := 0", "$$v <", r"\\(h \\le"):
+        assert any(words in e for e in raw), (words, raw)
+    assert "1 of 1 equations not typeset" in " | ".join(errors)
+    assert not any("code" in e for e in raw)
+
+
+@pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
+@pytest.mark.skipif(
+    importlib.util.find_spec("sphinx-mathjax-offline") is None,
+    reason="the site's MathJax is not installed (pip install -e '.[docs]')",
+)
+def test_the_browser_check_passes_typeset_equations(tmp_path):
+    """The same equations typeset by the MathJax the site ships, with the site's configuration,
+    leave nothing raw: the page is clean and both equations are counted."""
+    spec = importlib.util.spec_from_file_location("site_conf", DOCS / "conf.py")
+    assert spec is not None and spec.loader is not None
+    conf = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(conf)
+    script = conf.MATHJAX / conf.mathjax_path
+    head = (
+        f"<script>window.MathJax = {json.dumps(conf.mathjax3_config)}</script>"
+        f'<script defer src="{script.as_uri()}"></script>'
+    )
+    page = _page(
+        tmp_path,
+        '<section class="tex2jax_ignore mathjax_ignore"><p>arrive with '
+        r'<span class="math notranslate nohighlight">\(v \le \alpha_1\)</span></p>'
+        r'<div class="math notranslate nohighlight">\[h \le \beta_2\]</div>'
+        "<p>a price in dollars, $5, is no delimiter</p>"
+        r"<pre>\(in a code block\) $$</pre></section>",
+        head,
+    )
+    with browser.opened(page) as (loaded, errors):
+        found = browser.inspected(loaded)
+    assert errors + found["problems"] == []
+    assert found["equations"] == 2
