@@ -82,6 +82,8 @@ html_theme = "pydata_sphinx_theme"
 html_title = f"uavplan {release}"
 html_theme_options = {
     "navigation_with_keys": False,
+    # the bar shows each part of the site (index.md's toctree), none folded under "More"
+    "header_links_before_dropdown": 6,
     "show_toc_level": 2,
     "footer_start": ["copyright"],
     "footer_end": ["sphinx-version"],
@@ -96,7 +98,8 @@ if _spec is None or not _spec.submodule_search_locations:
     raise ImportError("the site needs sphinx-mathjax-offline: pip install -e '.[docs]'")
 MATHJAX = Path(next(iter(_spec.submodule_search_locations))) / "static"
 """The folder that holds ``mathjax/``, copied into the site's ``_static``."""
-html_static_path: list[str] = [str(MATHJAX)]
+html_static_path: list[str] = [str(MATHJAX), str(HERE / "_static")]
+html_css_files = ["uavplan.css"]
 mathjax_path = "mathjax/tex-chtml.js"
 # A MathJax 3 configuration (window.MathJax), for the MathJax 3 the site ships. Sphinx writes
 # each equation as \(...\) or \[...\] in an element of class "math"; MyST marks each Markdown
