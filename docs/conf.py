@@ -14,7 +14,8 @@ Generated parts:
 * ``methods.md``, by ``scripts/methods_table.py`` from the registry (checked by the suite);
 * the benchmark tables, from the CSV files the benchmark scripts write into ``data/``;
 * the notebooks, executed through jupyter-cache in ``build/jupyter_cache``, which
-  ``tests/test_notebooks.py`` fills when it runs them, so that CI executes them once.
+  ``tests/test_notebooks.py`` fills when it runs them, so that CI executes them once; those
+  not in it are run first, with a progress line each (``_ext/notebook_cache.py``).
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ extensions = [
     "myst_nb",
     "cli_reference",
     "package_refs",
+    "notebook_cache",
 ]
 
 exclude_patterns = ["notebooks/README.md", "data"]
