@@ -301,44 +301,54 @@ def opened(
         with launched() as own, opened(path, width=width, height=height, browser=own) as got:
             yield got
         return
-    page_path = Path(path).resolve()
+    page = browser.new_page(viewport={"width": width, "height": height})
+    try:
+        errors = _watch(page)
+        _load(page, path)
+        yield page, errors
+    finally:
+        page.context.close()  # browser.new_page made the page a context of its own
+
+
+def _watch(page: Any) -> list[str]:
+    """Watch ``page`` for :func:`opened`'s errors, and block its requests off the machine;
+    return the list the errors are appended to (cleared by the caller between two pages)."""
     errors: list[str] = []
 
     def dialog(d: Any) -> None:
         errors.append(f"dialog opened: {d.type} {d.message!r}")
         d.dismiss()
 
-    page = browser.new_page(viewport={"width": width, "height": height})
-    try:
-        page.on("pageerror", lambda exc: errors.append(f"JavaScript error: {exc}"))
-        page.on(
-            "console",
-            lambda m: errors.append(f"console error: {m.text}") if m.type == "error" else None,
-        )
-        page.on("dialog", dialog)
-        page.on(
-            "requestfailed",
-            lambda r: (
-                errors.append(f"request failed: {r.url} ({r.failure})")
-                if r.url.startswith(("file:", "data:"))
-                else None
-            ),
-        )
+    page.on("pageerror", lambda exc: errors.append(f"JavaScript error: {exc}"))
+    page.on(
+        "console",
+        lambda m: errors.append(f"console error: {m.text}") if m.type == "error" else None,
+    )
+    page.on("dialog", dialog)
+    page.on(
+        "requestfailed",
+        lambda r: (
+            errors.append(f"request failed: {r.url} ({r.failure})")
+            if r.url.startswith(("file:", "data:"))
+            else None
+        ),
+    )
 
-        def offline(route: Any) -> None:
-            url = route.request.url
-            if url.startswith(("file:", "data:", "blob:")):
-                route.continue_()
-            else:
-                errors.append(f"network request (the page must work offline): {url}")
-                route.abort()
+    def offline(route: Any) -> None:
+        url = route.request.url
+        if url.startswith(("file:", "data:", "blob:")):
+            route.continue_()
+        else:
+            errors.append(f"network request (the page must work offline): {url}")
+            route.abort()
 
-        page.route("**/*", offline)
-        page.goto(page_path.as_uri(), wait_until="load")
-        page.wait_for_timeout(300)  # plots draw on the load event's heels
-        yield page, errors
-    finally:
-        page.context.close()  # browser.new_page made the page a context of its own
+    page.route("**/*", offline)
+    return errors
+
+
+def _load(page: Any, path: str | os.PathLike[str]) -> None:
+    page.goto(Path(path).resolve().as_uri(), wait_until="load")
+    page.wait_for_timeout(300)  # plots draw on the load event's heels
 
 
 def site_pages(folder: str | os.PathLike[str]) -> list[Path]:
@@ -374,15 +384,19 @@ def check_site(
     """
     root = Path(folder)
     rows = []
+    # one tab for every page: a new one costs more than loading a page of the site
     with launched() as browser:
+        page = browser.new_page(viewport={"width": width, "height": height})
+        errors = _watch(page)
         for path in site_pages(root):
             name = path.relative_to(root).as_posix()
-            with opened(path, width=width, height=height, browser=browser) as (page, errors):
-                found = inspected(page)
-                if screenshots is not None:
-                    shot = Path(screenshots) / (name.removesuffix(".html").replace("/", "-"))
-                    shot.parent.mkdir(parents=True, exist_ok=True)
-                    page.screenshot(path=f"{shot}.png")
+            errors.clear()
+            _load(page, path)
+            found = inspected(page)
+            if screenshots is not None:
+                shot = Path(screenshots) / (name.removesuffix(".html").replace("/", "-"))
+                shot.parent.mkdir(parents=True, exist_ok=True)
+                page.screenshot(path=f"{shot}.png")
             rows.append(
                 {
                     "page": name,
