@@ -44,10 +44,10 @@ def solution_cells(notebook: Path) -> int:
     return sum(c.cell_type == "code" for c in cells[start:])
 
 
-def check(page_path: Path, expected: int) -> list[str]:
-    """The problems of one page (empty: it passes)."""
+def check(page_path: Path, expected: int, chromium: object) -> list[str]:
+    """The problems of one page (empty: it passes), opened in ``chromium``."""
     name = page_path.name
-    with browser.opened(page_path) as (page, errors):
+    with browser.opened(page_path, browser=chromium) as (page, errors):
         folds = page.locator("details.hide")
         if folds.count() != expected:
             return [*errors, f"{name}: {folds.count()} folded cells, {expected} solutions"]
@@ -74,17 +74,20 @@ def main(argv: list[str] | None = None) -> int:
     if why is not None:
         print(f"solution folds not checked: {why}", file=sys.stderr)
         return 2
-    problems: list[str] = []
-    for notebook in sorted((ROOT / "notebooks").glob("*.ipynb")):
-        page_path = args.site / "notebooks" / f"{notebook.stem}.html"
+    notebooks = sorted((ROOT / "notebooks").glob("*.ipynb"))
+    pages = [args.site / "notebooks" / f"{notebook.stem}.html" for notebook in notebooks]
+    for page_path in pages:
         if not page_path.is_file():
             print(f"{page_path}: not built (make docs)", file=sys.stderr)
             return 2
-        expected = solution_cells(notebook)
-        found = check(page_path, expected)
-        problems += found
-        if not found:
-            print(f"{page_path.name}: {expected} solutions folded, each opens on a click")
+    problems: list[str] = []
+    with browser.launched() as chromium:
+        for notebook, page_path in zip(notebooks, pages):
+            expected = solution_cells(notebook)
+            found = check(page_path, expected, chromium)
+            problems += found
+            if not found:
+                print(f"{page_path.name}: {expected} solutions folded, each opens on a click")
     for line in problems:
         print(line)
     return 1 if problems else 0
