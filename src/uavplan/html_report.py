@@ -21,22 +21,35 @@ of HTML in legends, hover labels and titles), and the JSON in each ``<script>`` 
 ``<`` as ``\\u003c``, so no string in it ends the element.
 
 The figures are plotly's (:mod:`uavplan.plotting.interactive`: WebGL 3-D rotation in a static
-file). plotly.js is inlined once, and the page asks for no script, stylesheet or font from
-anywhere, so it works from a USB stick or an air-gapped machine; it is about 5 MB, nearly all
-of it plotly.js.
+file). plotly.js is inlined once, as its gl3d partial bundle (scatter, scatter3d and mesh3d are
+all the page draws; :func:`plotly_bundle`), and the page asks for no script, stylesheet or font
+from anywhere, so it works from a USB stick or an air-gapped machine; data set 1's page is
+about 1.9 MB, nearly all of it plotly.js.
+
+One picker chooses the path (a click on a front point does the same); the views of it are
+tabs, and a view's figure is made when its tab is first opened, so that the page draws the
+front and the errors first and the WebGL scene (the costly figure) only when asked for. A
+page marks ``performance.mark("uavplan:drawn")`` when its first view is drawn and
+``"uavplan:drawn fig-3d"`` when the 3-D view is (``benchmarks/report_render.py`` reads them).
+Past :data:`~uavplan.plotting.interactive.DRAWN_POINTS` correction points the 3-D view draws a
+sample of them, always with every point of every path, and says how many it draws of how many;
+the embedded certificate, the tables and the errors are of the whole instance.
 """
 
 from __future__ import annotations
 
+import functools
 import html
 import json
 import math
 import os
+import re
 from importlib.metadata import version
+from importlib.resources import files
 from pathlib import Path
 from typing import Any
 
-from .model import CheckReport, Instance
+from .model import CheckReport, Instance, Kind
 from .model.accepted_input import visible
 from .model.files import atomic_path, check_target
 from .solvers import Result
@@ -57,44 +70,100 @@ th { background: #f4f4f4; } td.text, th.text { text-align: left; }
 .provenance td { text-align: left; } .provenance th { text-align: left; width: 14em; }
 code { font-size: 0.95em; } .note { color: #8a5a00; } .legs { overflow-x: auto; }
 label { font-weight: 600; margin-right: 0.5em; } select { font-size: 1em; }
+.picker { position: sticky; top: 0; background: #fff; padding: 0.4em 0; z-index: 10;
+          border-bottom: 1px solid #eee; }
+.tabs { display: flex; gap: 0.3em; margin-top: 1.4em; border-bottom: 1px solid #bbb; }
+.tabs button { font: inherit; padding: 0.35em 0.9em; border: 1px solid #bbb;
+               border-bottom: none; background: #f4f4f4; cursor: pointer; }
+.tabs button[aria-selected="true"] { background: #fff; font-weight: 600;
+                                     margin-bottom: -1px; padding-bottom: calc(0.35em + 1px); }
 """
 
 _SCRIPT = """
 (function () {
   "use strict";
   var config = {responsive: true, displaylogo: false};
-  var figures = document.querySelectorAll("div.figure[data-figure]");
-  figures.forEach(function (div) {
-    var fig = JSON.parse(document.getElementById(div.dataset.figure).textContent);
-    Plotly.newPlot(div, fig.data, fig.layout, config);
-  });
+  var made = {};
+  var current = 0;
   var select = document.getElementById("path-select");
-  var saw = document.getElementById("fig-sawtooth");
-  var front = document.getElementById("fig-front");
-  function show(index) {
-    index = Number(index);
-    document.querySelectorAll("div.legs[data-point]").forEach(function (div) {
-      div.hidden = Number(div.dataset.point) !== index;
-    });
-    if (select) { select.value = String(index); }
-    var menu = saw && saw.layout && saw.layout.updatemenus;
-    if (menu && menu.length) {
-      var args = menu[0].buttons[index].args[0];
-      Plotly.restyle(saw, args);
-      Plotly.relayout(saw, {"updatemenus[0].active": index});
+  var tabs = [].slice.call(document.querySelectorAll('[role="tab"]'));
+  function apply(div) {
+    if (div.id === "fig-sawtooth") {
+      var owners = (div.layout.meta || {}).owners || [];
+      Plotly.restyle(div, {visible: owners.map(function (o) {
+        return o === -1 || o === current;
+      })});
+    } else if (div.id === "fig-3d") {
+      var paths = [], widths = [];
+      div.data.forEach(function (trace, i) {
+        if (trace.meta === "front point") {
+          widths.push(paths.length === current ? 9 : 4);
+          paths.push(i);
+        }
+      });
+      if (paths.length) { Plotly.restyle(div, {"line.width": widths}, paths); }
     }
+    return div;
+  }
+  function draw(div) {
+    if (!made[div.id]) {
+      var fig = JSON.parse(document.getElementById(div.dataset.figure).textContent);
+      made[div.id] = Plotly.newPlot(div, fig.data, fig.layout, config).then(function () {
+        apply(div);
+        performance.mark("uavplan:drawn " + div.id);
+        return div;
+      });
+    } else if (div._fullLayout) {
+      Plotly.Plots.resize(div);
+    }
+    return made[div.id];
+  }
+  function figuresIn(element) {
+    return [].slice.call(element.querySelectorAll("div.figure[data-figure]"));
+  }
+  function open(tab) {
+    var panel = null;
+    tabs.forEach(function (t) {
+      var on = t === tab;
+      var view = document.getElementById(t.getAttribute("aria-controls"));
+      t.setAttribute("aria-selected", on ? "true" : "false");
+      view.hidden = !on;
+      if (on) { panel = view; }
+    });
+    return Promise.all(figuresIn(panel).map(draw));
+  }
+  function show(index) {
+    current = Number(index);
+    if (select) { select.value = String(current); }
+    document.querySelectorAll("div.legs[data-point]").forEach(function (div) {
+      div.hidden = Number(div.dataset.point) !== current;
+    });
+    Object.keys(made).forEach(function (id) { made[id].then(apply); });
   }
   if (select) { select.addEventListener("change", function () { show(select.value); }); }
-  if (saw && saw.on) {
-    saw.on("plotly_buttonclicked", function (e) { show(e.active); });
-  }
-  if (front && front.on) {
-    front.on("plotly_click", function (e) {
-      var p = e.points && e.points[0];
-      if (p && p.data.meta === "front point") { show(p.pointIndex); }
-    });
-  }
-  window.uavplanReport = {show: show};
+  tabs.forEach(function (tab) {
+    tab.addEventListener("click", function () { open(tab); });
+  });
+  var first = figuresIn(document).filter(function (div) {
+    return !div.closest('[role="tabpanel"]');
+  }).map(draw);
+  var shown = tabs.filter(function (t) { return t.getAttribute("aria-selected") === "true"; });
+  if (shown.length) { first.push(open(shown[0])); }
+  var front = document.getElementById("fig-front");
+  Promise.all(first).then(function () {
+    if (front && front.on) {
+      front.on("plotly_click", function (e) {
+        var p = e.points && e.points[0];
+        if (p && p.data.meta === "front point") { show(p.pointIndex); }
+      });
+    }
+    performance.mark("uavplan:drawn");
+    document.body.dataset.drawn = "true";
+  });
+  window.uavplanReport = {
+    show: show,
+    open: function (id) { return open(document.getElementById(id)); },
+  };
 })();
 """
 
@@ -131,6 +200,29 @@ def _task_of(result: Result) -> Any:
     )
 
 
+PARTIAL_BUNDLE = "plotly-gl3d.min.js"
+"""plotly.js's gl3d partial bundle (scatter, scatter3d, mesh3d, and the other 3-D traces), at
+``uavplan/plotting/js/`` (``scripts/plotly_bundle.py`` fetches it at plotly.py's version)."""
+
+
+@functools.lru_cache(maxsize=1)
+def plotly_bundle() -> tuple[str, str]:
+    """The plotly.js the page inlines, and what it is.
+
+    The gl3d partial bundle (1.8 MB) while its major version is that of the plotly.js which
+    plotly.py ships (the figures' JSON is written for it); plotly.py's full bundle (4.8 MB)
+    otherwise.
+    """
+    import plotly.offline
+
+    shipped = plotly.offline.get_plotlyjs_version()
+    partial = (files("uavplan.plotting") / "js" / PARTIAL_BUNDLE).read_text(encoding="utf-8")
+    found = re.search(r"v(\d+)\.(\d+)\.(\d+)", partial[:200])
+    if found is not None and found.group(1) == shipped.split(".")[0]:
+        return partial, f"plotly.js {found.group(0)[1:]} (gl3d bundle)"
+    return plotly.offline.get_plotlyjs(), f"plotly.js {shipped}"
+
+
 def report_html(
     instance: Instance, result: Result, certificate: dict[str, Any] | None = None
 ) -> str:
@@ -151,6 +243,7 @@ def report_html(
     ValueError
         If ``certificate`` is of another instance (its SHA-256 differs).
     """
+    from .plotting import interactive
     from .plotting.flown import path_label
     from .plotting.interactive import front_figure, sawtooth_figure, trajectories_3d
 
@@ -171,25 +264,31 @@ def report_html(
     title = f"{instance.name}: Problem {result.problem}, {result.objective} ({result.method})"
     figures = {
         "fig-front": front_figure(result.front, title="front: corrections against length"),
-        "fig-3d": trajectories_3d(instance, reports, labels=labels, title="paths in 3-D"),
-        "fig-sawtooth": sawtooth_figure(reports, instance.params, labels=labels),
+        "fig-3d": trajectories_3d(
+            instance,
+            reports,
+            labels=labels,
+            title="paths in 3-D",
+            drawn=interactive.DRAWN_POINTS,
+        ),  # fmt: skip
+        "fig-sawtooth": sawtooth_figure(reports, instance.params, labels=labels, menu=False),
     }
-    import plotly.offline
-
+    script, _ = plotly_bundle()
     parts = [
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
         '<meta name="viewport" content="width=device-width, initial-scale=1">',
         f"<title>{_text(title)}</title>",
         f"<style>{_STYLE}</style>",
-        f'<script type="text/javascript">{plotly.offline.get_plotlyjs()}</script>',
+        f'<script type="text/javascript">{script}</script>',
         "</head><body>",
         f"<h1>{_text(title)}</h1>",
         f'<p class="lead">{_text(_lead(result))}</p>',
     ]
     if result.front:
-        parts += _figure_blocks(figures, labels, _zone_table(instance))
+        parts += _figure_blocks(labels, _drawn_note(instance, reports), _zone_table(instance))
         parts += _leg_tables(reports)
+        parts.append("</section>")
     else:
         parts.append("<p><strong>No path.</strong> The answer holds no front point.</p>")
     parts += _provenance(certificate, rebuilt)
@@ -227,25 +326,64 @@ def _zone_table(instance: Instance) -> list[str]:
     ]
 
 
-def _figure_blocks(figures: dict[str, Any], labels: list[str], zones: list[str]) -> list[str]:
-    def div(element_id: str) -> str:
-        return f'<div class="figure" id="{element_id}" data-figure="{element_id}-data"></div>'
+def _div(element_id: str) -> str:
+    return f'<div class="figure" id="{element_id}" data-figure="{element_id}-data"></div>'
 
+
+def _tab(view: str, label: str, selected: bool) -> str:
+    return (
+        f'<button type="button" role="tab" id="tab-{view}" aria-controls="view-{view}" '
+        f'aria-selected="{"true" if selected else "false"}">{label}</button>'
+    )
+
+
+def _figure_blocks(labels: list[str], drawn: str, zones: list[str]) -> list[str]:
+    """The picker, the front, and the two views of the paths as tabs: the errors of the
+    selected path with its legs (open first; the leg tables follow, then ``</section>``), and
+    the paths in 3-D (made when first opened)."""
     options = "".join(
         f'<option value="{i}">{_text(label)}</option>' for i, label in enumerate(labels)
     )
     return [
+        '<p class="picker"><label for="path-select">path</label>'
+        f'<select id="path-select">{options}</select> '
+        "(or click a point of the front)</p>",
         "<h2>The front</h2>",
-        '<p class="lead">Click a point to select its path below.</p>',
-        div("fig-front"),
+        _div("fig-front"),
+        '<div class="tabs" role="tablist" aria-label="views of the paths">',
+        _tab("errors", "Errors and legs of the selected path", True),
+        _tab("3d", "The paths in 3-D", False),
+        "</div>",
+        '<section id="view-3d" role="tabpanel" aria-labelledby="tab-3d" hidden>',
         "<h2>The paths in 3-D</h2>",
-        '<p class="lead">Drag to turn, scroll to zoom; click a legend entry to hide it.</p>',
-        div("fig-3d"),
+        '<p class="lead">Drag to turn, scroll to zoom; click a legend entry to hide it. '
+        "The selected path is drawn wider.</p>",
+        f'<p class="lead">{_text(drawn)}</p>',
+        _div("fig-3d"),
         *zones,
+        "</section>",
+        '<section id="view-errors" role="tabpanel" aria-labelledby="tab-errors">',
         "<h2>Errors along the selected path</h2>",
-        f'<p><label for="path-select">path</label><select id="path-select">{options}</select></p>',
-        div("fig-sawtooth"),
+        _div("fig-sawtooth"),
     ]
+
+
+def _drawn_note(instance: Instance, reports: list[Any]) -> str:
+    """How many of the instance's correction points the 3-D view draws."""
+    from .plotting import interactive
+
+    kinds = instance.kinds
+    correction = (kinds == Kind.VERTICAL) | (kinds == Kind.HORIZONTAL)
+    total = int(correction.sum())
+    rows = interactive.drawn_rows(instance, reports, interactive.DRAWN_POINTS)
+    drawn = int(correction[rows].sum())
+    if drawn == total:
+        return f"All {total:,} correction points are drawn."
+    return (
+        f"{drawn:,} of the {total:,} correction points are drawn: every point of each path, "
+        "and a fixed sample of the others. Only the drawing is thinned; the paths, their "
+        "checks and the certificate are of the whole instance."
+    )
 
 
 def _leg_tables(reports: list[Any]) -> list[str]:
@@ -321,7 +459,7 @@ def _provenance(doc: dict[str, Any], rebuilt: bool) -> list[str]:
         _row("runtime (s)", f"{solve['runtime_s']:.6g}"),
         _row("software", versions),
         _row("platform", software.get("platform")),
-        _row("report drawn with", f"plotly {version('plotly')}"),
+        _row("report drawn with", f"plotly {version('plotly')}, {plotly_bundle()[1]}"),
     ]
     note = (
         '<p class="note">Built from the result alone: pass the certificate of the solve '
@@ -385,4 +523,4 @@ def report(
     return Path(path)
 
 
-__all__ = ["SUFFIX", "leg_table", "report", "report_html"]
+__all__ = ["PARTIAL_BUNDLE", "SUFFIX", "leg_table", "plotly_bundle", "report", "report_html"]

@@ -47,7 +47,8 @@ _FIGURES = """
   const pending = [...document.querySelectorAll("div.figure[data-figure]")]
     .filter(d => !d.classList.contains("js-plotly-plot"));
   for (const d of pending) problems.push(`figure ${d.id}: never drawn`);
-  const plots = [...document.querySelectorAll("div.js-plotly-plot")];
+  const plots = [...document.querySelectorAll("div.js-plotly-plot")]
+    .filter(d => !d.closest("[hidden]"));
   plots.forEach((d, i) => {
     const name = d.id || `plot ${i + 1}`;
     const box = d.getBoundingClientRect();
@@ -83,8 +84,40 @@ async (camera) => {
 
 _FIRST_SCENE = """
 () => [...document.querySelectorAll("div.js-plotly-plot")]
-  .findIndex(d => Object.keys(d._fullLayout || {}).some(k => /^scene\\d*$/.test(k)))
+  .findIndex(d => !d.closest("[hidden]") &&
+    Object.keys(d._fullLayout || {}).some(k => /^scene\\d*$/.test(k)))
 """
+"""The index of the first 3-D figure shown (-1: none)."""
+
+_VIEWS = """
+() => [...document.querySelectorAll('[role="tab"][aria-controls]')].map(t => t.id)
+"""
+"""The ids of a page's tabs (``role="tab"``, each controlling a ``role="tabpanel"``)."""
+
+_VIEW_DRAWN = """
+(id) => {
+  const tab = document.getElementById(id);
+  const panel = document.getElementById(tab.getAttribute("aria-controls"));
+  return !panel.hidden && [...panel.querySelectorAll("div.figure[data-figure]")].every(
+    d => d.classList.contains("js-plotly-plot") &&
+      [...d.querySelectorAll(".main-svg, canvas")].some(e => e.getBoundingClientRect().width > 0));
+}
+"""
+
+VIEW_WAIT_MS = 600_000
+"""How long a view's figures may take to draw once its tab is clicked: a guard against a page
+that never draws, not a measure (the machines are shared; the benchmark measures)."""
+
+
+def open_view(page: Any, tab: str) -> None:
+    """Click the tab ``tab`` (an id) and wait until every figure of its panel is drawn."""
+    page.click(f"#{tab}")
+    page.wait_for_function(_VIEW_DRAWN, arg=tab, polling="raf", timeout=VIEW_WAIT_MS)
+
+
+def views(page: Any) -> list[str]:
+    """The ids of the page's tabs, in order (none for a page without tabs)."""
+    return list(page.evaluate(_VIEWS))
 
 
 def chromium() -> str | None:
@@ -130,6 +163,8 @@ def check_page(
     An error is one of :func:`opened`'s (an uncaught JavaScript exception, a console error,
     a dialog, a request off the machine, a failed request), or a plotly figure not drawn (its
     div has no ``.main-svg`` or canvas of non-zero size; a 3-D scene without a WebGL canvas).
+    A page with tabs (``role="tab"``, as the report's views) has each opened in turn, last to
+    first, and the figures of each checked while it is shown; the first is left open.
 
     Parameters
     ----------
@@ -148,8 +183,12 @@ def check_page(
         If no browser can be driven (:func:`missing` says why).
     """
     with opened(path, width=width, height=height) as (page, errors):
-        found = page.evaluate(_FIGURES)
-        errors += found["problems"]
+        tabs = views(page)
+        for tab in reversed(tabs):  # every view drawn and checked, the first left open
+            open_view(page, tab)
+            errors += [f"{tab}: {p}" for p in page.evaluate(_FIGURES)["problems"]]
+        if not tabs:
+            errors += page.evaluate(_FIGURES)["problems"]
         if screenshot is not None:
             shot = Path(screenshot)
             shot.parent.mkdir(parents=True, exist_ok=True)
@@ -225,6 +264,10 @@ def opened(
 
 def _turned(page: Any, shot: Path, cameras: Sequence[dict[str, Any]]) -> list[str]:
     """Turn the 3-D scenes to each camera and save the first 3-D figure at each."""
+    for tab in views(page):
+        open_view(page, tab)
+        if page.evaluate(_FIRST_SCENE) >= 0:
+            break
     index = page.evaluate(_FIRST_SCENE)
     if index < 0:
         return ["--rotate: the page has no 3-D figure to turn"]

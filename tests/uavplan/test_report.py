@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import uavplan
+from uavplan.html_report import plotly_bundle
 from uavplan.model.files import OutputError
 from uavplan.plotting import interactive
 from uavplan.plotting.interactive import PATH_META
@@ -87,7 +88,30 @@ def test_the_page_loads_nothing_from_anywhere(page):
     assert parser.loaded == []
     markup = re.sub(r"<script\b[^>]*>.*?</script>", "<script></script>", text, flags=re.S)
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", markup)
-    assert "Plotly.newPlot" in text and len(text) > 3_000_000  # plotly.js itself is in the page
+    bundle, _ = plotly_bundle()
+    assert "Plotly.newPlot" in text and bundle in text  # plotly.js itself is in the page, once
+    assert text.count("Copyright 2012-") == 1
+
+
+def test_the_page_inlines_the_partial_bundle_while_its_major_is_plotly_pys(monkeypatch):
+    """The gl3d bundle (scatter, scatter3d, mesh3d: every trace the report draws) is inlined
+    while its major version is that of the plotly.js plotly.py writes its figures for; the
+    full bundle otherwise."""
+    import plotly.offline
+
+    from uavplan import html_report
+
+    shipped = plotly.offline.get_plotlyjs_version()
+    text, what = plotly_bundle()
+    assert what.endswith("(gl3d bundle)") and what.split()[1].split(".")[0] == shipped[0]
+    assert len(text) < len(plotly.offline.get_plotlyjs()) / 2
+    assert text.startswith("/**\n* plotly.js (gl3d - minified)")
+    html_report.plotly_bundle.cache_clear()
+    monkeypatch.setattr(plotly.offline, "get_plotlyjs_version", lambda: "99.0.0")
+    try:
+        assert plotly_bundle() == (plotly.offline.get_plotlyjs(), "plotly.js 99.0.0")
+    finally:
+        html_report.plotly_bundle.cache_clear()
 
 
 def test_one_3d_trace_per_front_point(page):
@@ -101,8 +125,8 @@ def test_one_3d_trace_per_front_point(page):
 
 
 def test_the_sawtooth_has_the_five_limits(page, dataset1):
-    """The error figure draws α1, α2, β1, β2 and θ at the instance's values, and one dropdown
-    entry per path."""
+    """The error figure draws α1, α2, β1, β2 and θ at the instance's values, and says which
+    path each of its traces belongs to."""
     path, result, _ = page
     fig = islands(path.read_text(encoding="utf-8"))["fig-sawtooth-data"]
     drawn = [t for t in fig["data"] if t.get("meta") == "limit"]
@@ -115,7 +139,22 @@ def test_the_sawtooth_has_the_five_limits(page, dataset1):
         "β2": [p.beta2] * 2,
         "θ": [p.theta] * 2,
     }
-    assert len(fig["layout"]["updatemenus"][0]["buttons"]) == len(result.front)
+    owners = fig["layout"]["meta"]["owners"]
+    assert len(owners) == len(fig["data"]) and set(owners) == {-1, *range(len(result.front))}
+
+
+def test_one_path_picker(page):
+    """The page picks the path in one place: one <select>, one option per front point, and
+    no figure with a dropdown of its own."""
+    path, result, _ = page
+    text = path.read_text(encoding="utf-8")
+    found = Elements()
+    found.feed(text)
+    assert [tag for tag, _ in found.tags].count("select") == 1
+    assert text.count("<option ") == len(result.front)
+    for key, doc in islands(text).items():
+        if key.startswith("fig-"):
+            assert not doc["layout"].get("updatemenus"), key
 
 
 def test_the_provenance_is_the_certificates(page, dataset1):
@@ -319,6 +358,7 @@ def test_names_stay_text_in_chromium(hostile_page):
     legend entry show the names as written."""
     path, inst, title = hostile_page
     with browser.opened(path) as (page, errors):
+        browser.open_view(page, "tab-3d")
         page.wait_for_timeout(300)  # an image's error handler would have run by now
         seen = page.evaluate(PROBE)
     assert errors == []
@@ -337,6 +377,7 @@ def test_the_probe_sees_a_link_made_from_a_name(dataset1, tmp_path, monkeypatch)
     inst = markup.hostile(dataset1)
     path = uavplan.report(inst, uavplan.solve(inst), tmp_path / "raw.html")
     with browser.opened(path) as (page, _):
+        browser.open_view(page, "tab-3d")
         seen = page.evaluate(PROBE)
     assert seen["links"] == 1 and seen["named"] == 0  # an SVG link: xlink:href, not href
     assert seen["outside"] == ["a xlink:href"]
@@ -358,3 +399,25 @@ def test_the_leg_table_is_laid_out_as_pandas_writes_it(dataset1, problem):
         )
         assert leg_table(report) == expected, (problem, path)
     assert any("<" in v or ">" in v for v in uavplan.check(dataset1, [0, 612]).violations)
+
+
+def test_a_thinned_view_says_so_and_keeps_the_data(dataset1, monkeypatch):
+    """Past the limit the 3-D view draws a sample with every point of every path, the page
+    says how many of how many; the leg tables and the certificate are of the whole paths."""
+    total = dataset1.n - 2
+    whole = uavplan.report_html(dataset1, uavplan.solve(dataset1))
+    assert f"All {total:,} correction points are drawn." in whole
+    monkeypatch.setattr(interactive, "DRAWN_POINTS", 100)
+    result = uavplan.solve(dataset1, problem=3)
+    text = uavplan.report_html(dataset1, result)
+    assert f"100 of the {total:,} correction points are drawn" in text
+    fig = islands(text)["fig-3d-data"]
+    ids = [i for t in fig["data"] if t.get("meta") in ("vertical", "horizontal")
+           for i in values(t, "customdata")]  # fmt: skip
+    assert len(ids) == 100
+    for point in result.front:
+        assert set(point.report.path[1:-1]) <= set(ids)
+        for leg in point.report.legs:
+            assert f"<td>{leg.target}</td>" in text
+    paths = [p["path"] for p in islands(text)["certificate"]["front"]]
+    assert paths == [list(p.report.path) for p in result.front]

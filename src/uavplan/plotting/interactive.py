@@ -25,6 +25,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
 import plotly.graph_objects as go
 
 from ..model import CheckReport, Instance, Kind, Parameters
@@ -48,6 +49,14 @@ so that a page or a test can tell the paths from the points and the limits."""
 
 FONT = "system-ui, -apple-system, 'Segoe UI', Roboto, Helvetica, Arial, sans-serif"
 """The fonts the figures ask for: the system's own, so that nothing is fetched."""
+
+
+TICKS = 5
+"""At most this many ticks on each 3-D axis: plotly.js triangulates every tick label of a
+3-D scene on the CPU (``vectorize-text``), about a third of the time a scene takes to draw."""
+
+DRAWN_POINTS = 1500
+"""The correction points :func:`trajectories_3d` draws at most, beside every point of a path."""
 
 
 def colour_of(index: int) -> str:
@@ -92,6 +101,7 @@ def trajectories_3d(
     title: str | None = None,
     unreliable: bool | None = None,
     zones: Sequence[Zone] | None = None,
+    drawn: int | None = DRAWN_POINTS,
 ) -> go.Figure:
     """Draw the correction points by kind and each checked path as flown, in rotatable 3-D.
 
@@ -114,6 +124,11 @@ def trajectories_3d(
         does and describes it (default: the instance's ``zones``; ``()`` draws none). At most
         :data:`~uavplan.plotting.zones.LEGIBLE` zones have a legend entry each; more share
         one. A cylinder unbounded below or above is cut off at the figure's height range.
+    drawn
+        Draw at most this many correction points (:func:`drawn_rows`: every point of each
+        path among them, the rest a fixed sample), each kind's legend entry saying how many of
+        how many; ``None`` draws them all. Only the drawing is thinned: the paths, their
+        lengths and errors are the checked reports', whole.
 
     Returns
     -------
@@ -131,17 +146,17 @@ def trajectories_3d(
     fig = go.Figure()
     for trace in zone_traces(instance, instance.zones if zones is None else tuple(zones)):
         fig.add_trace(trace)
-    _points_3d(fig, instance, unreliable)
+    _points_3d(fig, instance, unreliable, drawn_rows(instance, reports, drawn))
     for i, report in enumerate(reports):
         label = plotly_text(labels[i] if labels is not None else path_label(report))
-        pts = flown_polyline(instance, report) / 1000.0
+        pts = _km(flown_polyline(instance, report))
         fig.add_trace(go.Scatter3d(
             x=pts[:, 0], y=pts[:, 1], z=pts[:, 2], mode="lines", name=label, meta=PATH_META,
             legendgroup=f"path-{i}", line={"color": colour_of(i), "width": 5},
             hoverinfo="name",
         ))  # fmt: skip
         rows = [instance.row_of(p) for p in report.path[1:-1]]
-        visited = instance.coords[rows] / 1000.0
+        visited = _km(instance.coords[rows])
         fig.add_trace(go.Scatter3d(
             x=visited[:, 0], y=visited[:, 1], z=visited[:, 2], mode="markers",
             name=f"{label}: its corrections", legendgroup=f"path-{i}", showlegend=False,
@@ -150,10 +165,43 @@ def trajectories_3d(
         ))  # fmt: skip
     _layout(fig, title if title is not None else instance.name, height=640)
     fig.update_layout(scene={
-        "xaxis_title": "x (km)", "yaxis_title": "y (km)", "zaxis_title": "z (km)",
+        "xaxis": {"title": {"text": "x (km)"}, "nticks": TICKS},
+        "yaxis": {"title": {"text": "y (km)"}, "nticks": TICKS},
+        "zaxis": {"title": {"text": "z (km)"}, "nticks": TICKS},
         "aspectmode": "manual", "aspectratio": {"x": 1.0, "y": 1.0, "z": 0.5},
     })  # fmt: skip
     return fig
+
+
+def _km(coords: Any) -> Any:
+    """Coordinates in metres as km in single precision (6 cm at 1000 km), which plotly writes
+    as 4-byte binary arrays: for drawing only."""
+    return (np.asarray(coords, dtype=float) / 1000.0).astype(np.float32)
+
+
+def drawn_rows(
+    instance: Instance, reports: Sequence[CheckReport] = (), limit: int | None = DRAWN_POINTS
+) -> np.ndarray:
+    """The rows of ``instance``'s points a 3-D view draws, in increasing order.
+
+    A, B and every point of each report's path are always drawn. The other correction points
+    are all drawn while there are at most ``limit`` correction points in all (or when
+    ``limit`` is None); past it, a fixed sample of them (NumPy's generator, seed 0) fills up
+    to ``limit``. The same instance, paths and limit give the same rows.
+    """
+    n = instance.n
+    keep = np.zeros(n, dtype=bool)
+    keep[(instance.kinds == Kind.START) | (instance.kinds == Kind.END)] = True
+    for report in reports:
+        keep[[instance.row_of(p) for p in report.path]] = True
+    correction = (instance.kinds == Kind.VERTICAL) | (instance.kinds == Kind.HORIZONTAL)
+    if limit is None or int(correction.sum()) <= limit:
+        return np.flatnonzero(keep | correction)
+    others = np.flatnonzero(correction & ~keep)
+    room = max(limit - int((keep & correction).sum()), 0)
+    sample = np.random.default_rng(0).choice(others, size=min(room, len(others)), replace=False)
+    keep[sample] = True
+    return np.flatnonzero(keep)
 
 
 def zone_traces(instance: Instance, zones: Sequence[Zone]) -> list[go.Mesh3d]:
@@ -164,7 +212,7 @@ def zone_traces(instance: Instance, zones: Sequence[Zone]) -> list[go.Mesh3d]:
     traces = []
     for k, zone in enumerate(zones):
         vertices, tris = zone_mesh(zone, heights, segments)
-        x, y, z = (vertices / 1000.0).T
+        x, y, z = _km(vertices).T
         name = plotly_text(zone_label(k, zone))
         traces.append(go.Mesh3d(
             x=x, y=y, z=z, i=tris[:, 0], j=tris[:, 1], k=tris[:, 2], color=ZONE_COLOUR,
@@ -176,23 +224,34 @@ def zone_traces(instance: Instance, zones: Sequence[Zone]) -> list[go.Mesh3d]:
     return traces
 
 
-def _points_3d(fig: go.Figure, instance: Instance, unreliable: bool) -> None:
-    """The instance's points by kind, A and B larger, the unreliable ones ringed."""
-    xyz = instance.coords / 1000.0
+def _points_3d(fig: go.Figure, instance: Instance, unreliable: bool, rows: np.ndarray) -> None:
+    """The instance's points by kind (those of ``rows``), A and B larger, the unreliable ones
+    ringed; a kind thinned says how many of its points are drawn."""
+    xyz = _km(instance.coords)
     small = instance.n <= 40
+    shown = np.zeros(instance.n, dtype=bool)
+    shown[rows] = True
     for kind in (Kind.VERTICAL, Kind.HORIZONTAL):
-        sel = instance.kinds == kind
+        every = instance.kinds == kind
+        sel = every & shown
+        name = KIND_LABELS[kind]
+        if sel.sum() < every.sum():
+            name += f" ({int(sel.sum()):,} of {int(every.sum()):,} drawn)"
         fig.add_trace(go.Scatter3d(
             x=xyz[sel, 0], y=xyz[sel, 1], z=xyz[sel, 2], mode="markers",
-            name=KIND_LABELS[kind], meta=kind.name.lower(), customdata=instance.ids[sel],
+            name=name, meta=kind.name.lower(), customdata=instance.ids[sel],
             marker={"size": 4 if small else 2, "color": KIND_COLOURS[kind], "opacity": 0.6},
             hovertemplate="point %{customdata}<extra>" + KIND_LABELS[kind] + "</extra>",
         ))  # fmt: skip
     if unreliable and instance.unreliable.any():
-        sel = instance.unreliable
+        every = instance.unreliable
+        sel = every & shown
+        name = "unreliable correction"
+        if sel.sum() < every.sum():
+            name += f" ({int(sel.sum()):,} of {int(every.sum()):,} drawn)"
         fig.add_trace(go.Scatter3d(
             x=xyz[sel, 0], y=xyz[sel, 1], z=xyz[sel, 2], mode="markers",
-            name="unreliable correction", meta="unreliable", customdata=instance.ids[sel],
+            name=name, meta="unreliable", customdata=instance.ids[sel],
             marker={"size": 6, "color": UNRELIABLE, "symbol": "circle-open"},
             hovertemplate="point %{customdata}<extra>unreliable</extra>",
         ))  # fmt: skip
@@ -260,10 +319,13 @@ def sawtooth_figure(
     selected: int = 0,
     labels: Sequence[str] | None = None,
     title: str | None = None,
+    menu: bool = True,
 ) -> go.Figure:
     """Draw the vertical and horizontal error along each path, one path shown at a time.
 
-    A dropdown picks the path; the limits α1, α2, β1, β2 and θ are horizontal lines. Each
+    A dropdown picks the path (with ``menu``; the figure's ``layout.meta["owners"]`` gives,
+    trace by trace, the index of the path it belongs to, -1 for the limits, for a page that
+    picks the path itself); the limits α1, α2, β1, β2 and θ are horizontal lines. Each
     arrival is a marker whose hover gives its point, its errors and the two limits it must
     meet. In a Problem 3 report, each unreliable correction is a dotted vertical line (the
     drop drawn there is the successful correction).
@@ -280,6 +342,8 @@ def sawtooth_figure(
         Dropdown entries, one per report (default: :func:`~uavplan.plotting.path_label`).
     title
         Figure title (default: "error along the flown path").
+    menu
+        Draw the dropdown (with more than one path).
 
     Raises
     ------
@@ -315,10 +379,10 @@ def sawtooth_figure(
         for i, label in enumerate(labels)
     ]  # fmt: skip
     _layout(fig, title if title is not None else "error along the flown path", height=440)
-    fig.update_layout(updatemenus=[{
+    fig.update_layout(meta={"owners": owners}, updatemenus=[{
         "buttons": buttons, "active": selected if reports else 0, "direction": "down",
         "x": 1.0, "xanchor": "right", "y": 1.16, "yanchor": "top", "showactive": True,
-    }] if len(reports) > 1 else [])  # fmt: skip
+    }] if menu and len(reports) > 1 else [])  # fmt: skip
     fig.update_xaxes(title="distance flown (km)", rangemode="tozero")
     fig.update_yaxes(title="error (units)", rangemode="tozero")
     return fig
@@ -367,10 +431,13 @@ def _error_traces(report: CheckReport, label: str, visible: bool) -> list[go.Sca
 
 
 __all__ = [
+    "DRAWN_POINTS",
     "FONT",
     "LIMITS",
     "PATH_META",
+    "TICKS",
     "colour_of",
+    "drawn_rows",
     "front_figure",
     "plotly_text",
     "sawtooth_figure",

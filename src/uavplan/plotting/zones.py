@@ -24,8 +24,9 @@ import numpy as np
 from ..model import Instance
 from ..model.zones import Box, Cylinder, Sphere, Zone
 
-ZONE_COLOUR = "#636363"
-"""The colour every zone is drawn in: a neutral grey, apart from the points' and paths'."""
+ZONE_COLOUR = "#7f7f7f"
+"""The colour every zone is drawn in: a neutral grey, at least 25 in ΔE00 from every path colour
+(:data:`~uavplan.plotting.palette.SERIES`)."""
 
 ZONE_ALPHA = 0.18
 """The opacity of a zone's surface in the matplotlib figures (plotly's: ``ZONE_OPACITY``)."""

@@ -143,3 +143,57 @@ def test_plotly_text_reads_back_and_holds_no_markup(text):
     shown = plotly_text(text)
     assert not set(re.sub(r"&#\d+;", "", shown)) & set("&<>\"'%{}")
     assert html.unescape(shown) == text
+
+
+def correction_ids(fig):
+    """The ids of the correction points a 3-D figure draws by kind (its points' traces)."""
+    return [int(i) for t in fig.data if t.meta in ("vertical", "horizontal") for i in t.customdata]
+
+
+def test_past_the_limit_a_sample_is_drawn_with_every_path_point(dataset1, drawn):
+    """With more correction points than ``drawn``, the 3-D view draws that many: every point
+    of every path among them, each kind's legend entry saying how many of how many, the
+    unreliable rings only on drawn points; the same sample each time."""
+    reports = [p.report for p in drawn["tradeoff"]]
+    fig = trajectories_3d(dataset1, reports, drawn=100)
+    ids = correction_ids(fig)
+    assert len(ids) == len(set(ids)) == 100
+    on_paths = {p for r in reports for p in r.path[1:-1]}
+    assert on_paths <= set(ids)
+    for t in fig.data:
+        if t.meta in ("vertical", "horizontal"):
+            every = int((dataset1.kinds == getattr(uavplan.Kind, t.meta.upper())).sum())
+            assert t.name.endswith(f"({len(t.customdata):,} of {every:,} drawn)")
+    (rings,) = [t for t in fig.data if t.meta == "unreliable"]
+    assert set(rings.customdata) <= set(ids)
+    assert rings.name.endswith(f"of {int(dataset1.unreliable.sum()):,} drawn)")
+    assert correction_ids(trajectories_3d(dataset1, reports, drawn=100)) == ids
+    lines = [t for t in fig.data if t.meta == PATH_META]
+    assert [len(t.x) for t in lines] == [len(r.path) for r in reports]  # the paths whole
+
+
+def test_under_the_limit_every_point_is_drawn(dataset1, drawn):
+    """At or under the limit, or with no limit, every correction point is drawn and no legend
+    entry speaks of a sample."""
+    reports = [p.report for p in drawn["front"]]
+    every = dataset1.n - 2
+    for limit in (every, None):
+        fig = trajectories_3d(dataset1, reports, drawn=limit)
+        ids = correction_ids(fig)
+        assert len(ids) == every
+        assert set(ids) == {
+            int(i)
+            for i, k in zip(dataset1.ids, dataset1.kinds)
+            if k in (uavplan.Kind.VERTICAL, uavplan.Kind.HORIZONTAL)
+        }
+        assert not [t.name for t in fig.data if "drawn)" in str(t.name)]
+
+
+def test_the_page_picks_the_path_itself(dataset1, drawn):
+    """``menu=False`` draws no dropdown; the figure still says, trace by trace, whose it is."""
+    reports = [p.report for p in drawn["front"]]
+    fig = sawtooth_figure(reports, dataset1.params, menu=False)
+    assert not fig.layout.updatemenus
+    owners = fig.layout.meta["owners"]
+    assert len(owners) == len(fig.data)
+    assert [t.meta == "limit" for t in fig.data] == [o == -1 for o in owners]
