@@ -29,7 +29,8 @@ about 1.9 MB, nearly all of it plotly.js.
 One picker chooses the path (a click on a front point does the same); the views of it are
 tabs, and a view's figure is made when its tab is first opened, so that the page draws the
 front and the errors first and the WebGL scene (the costly figure) only when asked for. A
-page marks ``performance.mark("uavplan:drawn")`` when its first view is drawn and
+page marks ``performance.mark("uavplan:script")`` as its own script starts (plotly.js
+evaluated, the page parsed), ``"uavplan:drawn"`` when its first view is drawn and
 ``"uavplan:drawn fig-3d"`` when the 3-D view is (``benchmarks/report_render.py`` reads them).
 Past :data:`~uavplan.plotting.interactive.DRAWN_POINTS` correction points the 3-D view draws a
 sample of them, always with every point of every path, and says how many it draws of how many;
@@ -82,6 +83,7 @@ label { font-weight: 600; margin-right: 0.5em; } select { font-size: 1em; }
 _SCRIPT = """
 (function () {
   "use strict";
+  performance.mark("uavplan:script");
   var config = {responsive: true, displaylogo: false};
   var made = {};
   var current = 0;
