@@ -421,3 +421,60 @@ def test_a_thinned_view_says_so_and_keeps_the_data(dataset1, monkeypatch):
             assert f"<td>{leg.target}</td>" in text
     paths = [p["path"] for p in islands(text)["certificate"]["front"]]
     assert paths == [list(p.report.path) for p in result.front]
+
+
+SELECTED = """
+() => {
+  const saw = document.getElementById("fig-sawtooth");
+  const owners = saw.layout.meta.owners;
+  const shown = owners.filter((o, i) => o !== -1 && saw.data[i].visible !== false);
+  const scene = document.getElementById("fig-3d");
+  return {
+    select: document.getElementById("path-select").value,
+    errors: [...new Set(shown)],
+    legs: [...document.querySelectorAll("div.legs[data-point]")]
+      .filter(d => !d.hidden).map(d => Number(d.dataset.point)),
+    widths: scene.data ? scene.data.filter(t => t.meta === "front point").map(t => t.line.width)
+                       : null,
+  };
+}
+"""
+"""Which path each view shows: the picker's value, the error figure's visible paths, the leg
+table shown, and the 3-D paths' line widths (the selected one wider)."""
+
+FRONT_POINT = """
+(index) => {
+  const d = document.getElementById("fig-front");
+  const trace = d._fullData.find(t => t.meta === "front point");
+  const xa = d._fullLayout.xaxis, ya = d._fullLayout.yaxis;
+  const box = d.querySelector(".nsewdrag").getBoundingClientRect();
+  return [box.left + xa.l2p(trace.x[index]), box.top + ya.l2p(trace.y[index])];
+}
+"""
+"""Where, in the page's pixels, the front figure draws its ``index``-th point."""
+
+
+@pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
+def test_the_one_picker_drives_every_view(page):
+    """Choosing the second path shows its errors and its legs and draws it wider in the 3-D
+    view (made after the choice); a click on the first front point picks the first path in
+    every view, the picker included."""
+    path, result, _ = page
+    assert len(result.front) == 2
+    with browser.opened(path) as (tab, errors):
+        browser.open_view(tab, "tab-errors")
+        tab.select_option("#path-select", "1")
+        before_3d = tab.evaluate(SELECTED)
+        browser.open_view(tab, "tab-3d")
+        chosen = tab.evaluate(SELECTED)
+        browser.open_view(tab, "tab-errors")
+        tab.locator("#fig-front").scroll_into_view_if_needed()
+        x, y = tab.evaluate(FRONT_POINT, 0)
+        tab.mouse.move(x, y)
+        tab.mouse.click(x, y)
+        tab.wait_for_function("() => document.getElementById('path-select').value === '0'")
+        clicked = tab.evaluate(SELECTED)
+    assert errors == []
+    assert (before_3d["select"], before_3d["errors"], before_3d["legs"]) == ("1", [1], [1])
+    assert chosen == {"select": "1", "errors": [1], "legs": [1], "widths": [4, 9]}
+    assert clicked == {"select": "0", "errors": [0], "legs": [0], "widths": [9, 4]}
