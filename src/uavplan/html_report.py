@@ -24,7 +24,7 @@ The figures are plotly's (:mod:`uavplan.plotting.interactive`: WebGL 3-D rotatio
 file). plotly.js is inlined once, as its gl3d partial bundle (scatter, scatter3d and mesh3d are
 all the page draws; :func:`plotly_bundle`), and the page asks for no script, stylesheet or font
 from anywhere, so it works from a USB stick or an air-gapped machine; data set 1's page is
-about 1.9 MB, nearly all of it plotly.js.
+about 1.8 MB, nearly all of it plotly.js.
 
 One picker chooses the path (a click on a front point does the same); the views of it are
 tabs, and a view's figure is made when its tab is first opened, so that the page draws the

@@ -273,6 +273,7 @@ def _turned(page: Any, shot: Path, cameras: Sequence[dict[str, Any]]) -> list[st
         return ["--rotate: the page has no 3-D figure to turn"]
     scene = page.locator("div.js-plotly-plot").nth(index)
     scene.scroll_into_view_if_needed()
+    page.mouse.move(0, 0)  # no hover label left from the click on a tab
     for i, camera in enumerate(cameras, start=1):
         page.evaluate(_TURN, camera)
         page.wait_for_timeout(200)
