@@ -14,6 +14,10 @@ size. Each page is then opened ``--repeat`` times in one headless Chromium (the 
   pages; the old page draws its three figures at once, the new one the front and the errors;
 - ``browser CPU``: the CPU time (user + system) every Chromium process spent meanwhile (from
   ``/proc``), which a busy machine inflates far less than the wall time;
+- ``main thread``: the CPU time of the page's main thread meanwhile (Chromium's own count,
+  ``Performance.getMetrics``' ``ThreadTime`` in thread ticks): the work that cannot run in
+  parallel, and so about what a quiet machine takes where no WebGL is drawn (a 3-D scene's
+  drawing is the GPU process's, counted in ``browser CPU`` only);
 - ``plotly.js``: for the new page, the time its own script starts (``uavplan:script``: the
   page parsed and plotly.js evaluated), of the first render;
 - ``3-D view``: for the new page, from the click on its tab to the frame in which the WebGL
@@ -128,10 +132,14 @@ def _open(context: Any, page_path: Path) -> dict[str, float]:
                 else route.abort()
             ),
         )
+        cdp = context.new_cdp_session(page)
+        cdp.send("Performance.enable", {"timeDomain": "threadTicks"})
         cpu = _tree_cpu()
         page.goto(page_path.as_uri(), wait_until="commit")
         first = page.wait_for_function(DRAWN, polling="raf", timeout=WAIT_MS).json_value()
         out = {"first_ms": float(first), "cpu_s": _tree_cpu() - cpu}
+        metrics = {m["name"]: m["value"] for m in cdp.send("Performance.getMetrics")["metrics"]}
+        out["main_s"] = float(metrics["ThreadTime"])
         script = page.evaluate(
             "() => performance.getEntriesByName('uavplan:script').map(m => m.startTime)"
         )
@@ -253,6 +261,7 @@ def main() -> None:
                         row[f"{side}_first_s"] = statistics.median(first)
                         row[f"{side}_first_best_s"] = min(first)
                         row[f"{side}_browser_cpu_s"] = statistics.median(x["cpu_s"] for x in loads)
+                        row[f"{side}_main_thread_s"] = statistics.median(x["main_s"] for x in loads)
                         if side == "new":
                             row["new_plotly_js_s"] = statistics.median(
                                 x["script_ms"] / 1000 for x in loads
