@@ -114,14 +114,21 @@ def test_the_page_inlines_the_partial_bundle_while_its_major_is_plotly_pys(monke
         html_report.plotly_bundle.cache_clear()
 
 
-def test_one_3d_trace_per_front_point(page):
-    """The 3-D figure holds one line trace per front point, and the points by kind."""
+def test_one_3d_trace_per_front_point(page, dataset1):
+    """The 3-D figure holds one line trace per front point, and the points by kind, drawn in
+    single precision (km), to within 10 cm."""
     path, result, _ = page
     fig = islands(path.read_text(encoding="utf-8"))["fig-3d-data"]
     paths = [t for t in fig["data"] if t["type"] == "scatter3d" and t.get("meta") == PATH_META]
     assert len(paths) == len(result.front) == 2
     assert {t.get("meta") for t in fig["data"]} >= {"vertical", "horizontal", "start", "end"}
     assert "unreliable" not in {t.get("meta") for t in fig["data"]}  # Problem 1: not marked
+    drawn = [t for t in fig["data"] if t["type"] == "scatter3d"]
+    assert {t[axis]["dtype"] for t in drawn for axis in "xyz"} == {"f4"}  # drawing precision
+    first = result.front[0].report
+    a, b = (dataset1.coords[dataset1.row_of(p)] / 1000 for p in (first.path[0], first.path[-1]))
+    line = np.column_stack([values(paths[0], axis) for axis in "xyz"])
+    np.testing.assert_allclose(line[[0, -1]], [a, b], atol=1e-4)  # 10 cm
 
 
 def test_the_sawtooth_has_the_five_limits(page, dataset1):
