@@ -53,7 +53,8 @@ _FIGURES = """
   const pending = [...document.querySelectorAll("div.figure[data-figure]")]
     .filter(d => !d.classList.contains("js-plotly-plot"));
   for (const d of pending) problems.push(`figure ${d.id}: never drawn`);
-  const plots = [...document.querySelectorAll("div.js-plotly-plot")];
+  const plots = [...document.querySelectorAll("div.js-plotly-plot")]
+    .filter(d => !d.closest("[hidden]"));
   plots.forEach((d, i) => {
     const name = d.id || `plot ${i + 1}`;
     const box = d.getBoundingClientRect();
@@ -89,8 +90,40 @@ async (camera) => {
 
 _FIRST_SCENE = """
 () => [...document.querySelectorAll("div.js-plotly-plot")]
-  .findIndex(d => Object.keys(d._fullLayout || {}).some(k => /^scene\\d*$/.test(k)))
+  .findIndex(d => !d.closest("[hidden]") &&
+    Object.keys(d._fullLayout || {}).some(k => /^scene\\d*$/.test(k)))
 """
+"""The index of the first 3-D figure shown (-1: none)."""
+
+_VIEWS = """
+() => [...document.querySelectorAll('[role="tab"][aria-controls]')].map(t => t.id)
+"""
+"""The ids of a page's tabs (``role="tab"``, each controlling a ``role="tabpanel"``)."""
+
+_VIEW_DRAWN = """
+(id) => {
+  const tab = document.getElementById(id);
+  const panel = document.getElementById(tab.getAttribute("aria-controls"));
+  return !panel.hidden && [...panel.querySelectorAll("div.figure[data-figure]")].every(
+    d => d.classList.contains("js-plotly-plot") &&
+      [...d.querySelectorAll(".main-svg, canvas")].some(e => e.getBoundingClientRect().width > 0));
+}
+"""
+
+VIEW_WAIT_MS = 600_000
+"""How long a view's figures may take to draw once its tab is clicked: a guard against a page
+that never draws, not a measure (the machines are shared; the benchmark measures)."""
+
+
+def open_view(page: Any, tab: str) -> None:
+    """Click the tab ``tab`` (an id) and wait until every figure of its panel is drawn."""
+    page.click(f"#{tab}")
+    page.wait_for_function(_VIEW_DRAWN, arg=tab, polling="raf", timeout=VIEW_WAIT_MS)
+
+
+def views(page: Any) -> list[str]:
+    """The ids of the page's tabs, in order (none for a page without tabs)."""
+    return list(page.evaluate(_VIEWS))
 
 
 RAW_DELIMITERS = r"""
@@ -204,7 +237,9 @@ def check_page(
 
     An error is one of :func:`opened`'s (an uncaught JavaScript exception, a console error,
     a dialog, a request off the machine, a failed request), or one of :func:`inspected`'s (a
-    plotly figure not drawn, an equation not typeset, a raw TeX delimiter in the text).
+    plotly figure not drawn, an equation not typeset, a raw TeX delimiter in the text). A page
+    with tabs (``role="tab"``, as the report's views) has each opened in turn, last to first,
+    and the figures of each checked while it is shown; the first is left open.
 
     Parameters
     ----------
@@ -225,7 +260,11 @@ def check_page(
         If no browser can be driven (:func:`missing` says why).
     """
     with opened(path, width=width, height=height, browser=browser) as (page, errors):
-        errors += inspected(page)["problems"]
+        tabs = views(page)
+        for tab in reversed(tabs):  # every view drawn and checked, the first left open
+            open_view(page, tab)
+            errors += [f"{tab}: {p}" for p in page.evaluate(_FIGURES)["problems"]]
+        errors += inspected(page, figures=not tabs)["problems"]
         if screenshot is not None:
             shot = Path(screenshot)
             shot.parent.mkdir(parents=True, exist_ok=True)
@@ -235,9 +274,10 @@ def check_page(
     return errors
 
 
-def inspected(page: Any) -> dict[str, Any]:
+def inspected(page: Any, figures: bool = True) -> dict[str, Any]:
     """What a loaded page shows: ``problems`` (every error found), ``plots`` (plotly figures
-    drawn) and ``equations`` (typeset by MathJax).
+    drawn) and ``equations`` (typeset by MathJax). ``figures=False`` leaves the figures'
+    problems out (a page whose views are checked one by one, hidden ones undrawn).
 
     A problem is a plotly figure not drawn (its div has no ``.main-svg`` or canvas of non-zero
     size; a 3-D scene without a WebGL canvas), an equation Sphinx wrote that MathJax did not
@@ -245,11 +285,11 @@ def inspected(page: Any) -> dict[str, Any]:
     :data:`MATH_WAIT`), or a raw ``\\(``, ``\\[`` or ``$$`` left in the page's text outside
     code (:data:`RAW_DELIMITERS`).
     """
-    figures = page.evaluate(_FIGURES)
+    drawn = page.evaluate(_FIGURES)
     math = page.evaluate(_MATH, MATH_WAIT)
-    problems = figures["problems"] + math["problems"]
+    problems = (drawn["problems"] if figures else []) + math["problems"]
     problems += [f"raw TeX delimiter in the text: {snippet!r}" for snippet in math["raw"]]
-    return {"problems": problems, "plots": figures["plots"], "equations": math["typeset"]}
+    return {"problems": problems, "plots": drawn["plots"], "equations": math["typeset"]}
 
 
 @contextmanager
@@ -410,11 +450,16 @@ def check_site(
 
 def _turned(page: Any, shot: Path, cameras: Sequence[dict[str, Any]]) -> list[str]:
     """Turn the 3-D scenes to each camera and save the first 3-D figure at each."""
+    for tab in views(page):
+        open_view(page, tab)
+        if page.evaluate(_FIRST_SCENE) >= 0:
+            break
     index = page.evaluate(_FIRST_SCENE)
     if index < 0:
         return ["--rotate: the page has no 3-D figure to turn"]
     scene = page.locator("div.js-plotly-plot").nth(index)
     scene.scroll_into_view_if_needed()
+    page.mouse.move(0, 0)  # no hover label left from the click on a tab
     for i, camera in enumerate(cameras, start=1):
         page.evaluate(_TURN, camera)
         page.wait_for_timeout(200)
