@@ -245,9 +245,12 @@ def report_html(
     ValueError
         If ``certificate`` is of another instance (its SHA-256 differs).
     """
-    from .plotting import interactive
-    from .plotting.flown import path_label
-    from .plotting.interactive import front_figure, sawtooth_figure, trajectories_3d
+    from .model.extras import needs
+
+    with needs("uavplan.report"):
+        from .plotting import interactive
+        from .plotting.flown import path_label
+        from .plotting.interactive import front_figure, sawtooth_figure, trajectories_3d
 
     rebuilt = certificate is None
     if certificate is None:

@@ -105,15 +105,17 @@ def test_the_core_solve_needs_no_extra(tmp_path, processes):
 
 def test_the_python_api_names_the_missing_extra(processes):
     """``uavplan.solve`` with a backend whose library is missing raises MissingExtra (an
-    ImportError), and so does a figure's function without matplotlib."""
+    ImportError), and so do a figure's function without matplotlib and the report without
+    plotly."""
     code = (
         "import sys\n"
-        "sys.modules['cvxpy'] = sys.modules['matplotlib'] = None\n"
+        "sys.modules['cvxpy'] = sys.modules['matplotlib'] = sys.modules['plotly'] = None\n"
         "import uavplan\n"
         "from uavplan.model.extras import MissingExtra\n"
         "inst = uavplan.load('dataset1')\n"
         "for call in (lambda: uavplan.solve(inst, method='certify', backend='cvxpy'),\n"
-        "             lambda: __import__('uavplan.plotting').plotting.plot_paths):\n"
+        "             lambda: __import__('uavplan.plotting').plotting.plot_paths,\n"
+        "             lambda: uavplan.report(inst, uavplan.solve(inst), 'r.html')):\n"
         "    try:\n"
         "        call()\n"
         "    except MissingExtra as exc:\n"
@@ -125,4 +127,6 @@ def test_the_python_api_names_the_missing_extra(processes):
         "cvxpy backend cvxpy: needs cvxpy, which is not installed (pip install 'uavplan[cvxpy]')",
         "plot uavplan.plotting.plot_paths: needs matplotlib, which is not installed "
         "(pip install 'uavplan[plot]')",
+        "report uavplan.report: needs plotly, which is not installed "
+        "(pip install 'uavplan[report]')",
     ]
