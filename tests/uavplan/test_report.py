@@ -16,6 +16,7 @@ import numpy as np
 import pytest
 
 import uavplan
+from uavplan.html_report import plotly_bundle
 from uavplan.model.files import OutputError
 from uavplan.plotting import interactive
 from uavplan.plotting.interactive import PATH_META
@@ -87,22 +88,52 @@ def test_the_page_loads_nothing_from_anywhere(page):
     assert parser.loaded == []
     markup = re.sub(r"<script\b[^>]*>.*?</script>", "<script></script>", text, flags=re.S)
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", markup)
-    assert "Plotly.newPlot" in text and len(text) > 3_000_000  # plotly.js itself is in the page
+    bundle, _ = plotly_bundle()
+    assert "Plotly.newPlot" in text and bundle in text  # plotly.js itself is in the page, once
+    assert text.count("Copyright 2012-") == 1
 
 
-def test_one_3d_trace_per_front_point(page):
-    """The 3-D figure holds one line trace per front point, and the points by kind."""
+def test_the_page_inlines_the_partial_bundle_while_its_major_is_plotly_pys(monkeypatch):
+    """The gl3d bundle (scatter, scatter3d, mesh3d: every trace the report draws) is inlined
+    while its major version is that of the plotly.js plotly.py writes its figures for; the
+    full bundle otherwise."""
+    import plotly.offline
+
+    from uavplan import html_report
+
+    shipped = plotly.offline.get_plotlyjs_version()
+    text, what = plotly_bundle()
+    assert what.endswith("(gl3d bundle)") and what.split()[1].split(".")[0] == shipped[0]
+    assert len(text) < len(plotly.offline.get_plotlyjs()) / 2
+    assert text.startswith("/**\n* plotly.js (gl3d - minified)")
+    html_report.plotly_bundle.cache_clear()
+    monkeypatch.setattr(plotly.offline, "get_plotlyjs_version", lambda: "99.0.0")
+    try:
+        assert plotly_bundle() == (plotly.offline.get_plotlyjs(), "plotly.js 99.0.0")
+    finally:
+        html_report.plotly_bundle.cache_clear()
+
+
+def test_one_3d_trace_per_front_point(page, dataset1):
+    """The 3-D figure holds one line trace per front point, and the points by kind, drawn in
+    single precision (km), to within 10 cm."""
     path, result, _ = page
     fig = islands(path.read_text(encoding="utf-8"))["fig-3d-data"]
     paths = [t for t in fig["data"] if t["type"] == "scatter3d" and t.get("meta") == PATH_META]
     assert len(paths) == len(result.front) == 2
     assert {t.get("meta") for t in fig["data"]} >= {"vertical", "horizontal", "start", "end"}
     assert "unreliable" not in {t.get("meta") for t in fig["data"]}  # Problem 1: not marked
+    drawn = [t for t in fig["data"] if t["type"] == "scatter3d"]
+    assert {t[axis]["dtype"] for t in drawn for axis in "xyz"} == {"f4"}  # drawing precision
+    first = result.front[0].report
+    a, b = (dataset1.coords[dataset1.row_of(p)] / 1000 for p in (first.path[0], first.path[-1]))
+    line = np.column_stack([values(paths[0], axis) for axis in "xyz"])
+    np.testing.assert_allclose(line[[0, -1]], [a, b], atol=1e-4)  # 10 cm
 
 
 def test_the_sawtooth_has_the_five_limits(page, dataset1):
-    """The error figure draws α1, α2, β1, β2 and θ at the instance's values, and one dropdown
-    entry per path."""
+    """The error figure draws α1, α2, β1, β2 and θ at the instance's values, and says which
+    path each of its traces belongs to."""
     path, result, _ = page
     fig = islands(path.read_text(encoding="utf-8"))["fig-sawtooth-data"]
     drawn = [t for t in fig["data"] if t.get("meta") == "limit"]
@@ -115,7 +146,22 @@ def test_the_sawtooth_has_the_five_limits(page, dataset1):
         "β2": [p.beta2] * 2,
         "θ": [p.theta] * 2,
     }
-    assert len(fig["layout"]["updatemenus"][0]["buttons"]) == len(result.front)
+    owners = fig["layout"]["meta"]["owners"]
+    assert len(owners) == len(fig["data"]) and set(owners) == {-1, *range(len(result.front))}
+
+
+def test_one_path_picker(page):
+    """The page picks the path in one place: one <select>, one option per front point, and
+    no figure with a dropdown of its own."""
+    path, result, _ = page
+    text = path.read_text(encoding="utf-8")
+    found = Elements()
+    found.feed(text)
+    assert [tag for tag, _ in found.tags].count("select") == 1
+    assert text.count("<option ") == len(result.front)
+    for key, doc in islands(text).items():
+        if key.startswith("fig-"):
+            assert not doc["layout"].get("updatemenus"), key
 
 
 def test_the_provenance_is_the_certificates(page, dataset1):
@@ -319,6 +365,7 @@ def test_names_stay_text_in_chromium(hostile_page):
     legend entry show the names as written."""
     path, inst, title = hostile_page
     with browser.opened(path) as (page, errors):
+        browser.open_view(page, "tab-3d")
         page.wait_for_timeout(300)  # an image's error handler would have run by now
         seen = page.evaluate(PROBE)
     assert errors == []
@@ -337,6 +384,7 @@ def test_the_probe_sees_a_link_made_from_a_name(dataset1, tmp_path, monkeypatch)
     inst = markup.hostile(dataset1)
     path = uavplan.report(inst, uavplan.solve(inst), tmp_path / "raw.html")
     with browser.opened(path) as (page, _):
+        browser.open_view(page, "tab-3d")
         seen = page.evaluate(PROBE)
     assert seen["links"] == 1 and seen["named"] == 0  # an SVG link: xlink:href, not href
     assert seen["outside"] == ["a xlink:href"]
@@ -358,3 +406,82 @@ def test_the_leg_table_is_laid_out_as_pandas_writes_it(dataset1, problem):
         )
         assert leg_table(report) == expected, (problem, path)
     assert any("<" in v or ">" in v for v in uavplan.check(dataset1, [0, 612]).violations)
+
+
+def test_a_thinned_view_says_so_and_keeps_the_data(dataset1, monkeypatch):
+    """Past the limit the 3-D view draws a sample with every point of every path, the page
+    says how many of how many; the leg tables and the certificate are of the whole paths."""
+    total = dataset1.n - 2
+    whole = uavplan.report_html(dataset1, uavplan.solve(dataset1))
+    assert f"All {total:,} correction points are drawn." in whole
+    monkeypatch.setattr(interactive, "DRAWN_POINTS", 100)
+    result = uavplan.solve(dataset1, problem=3)
+    text = uavplan.report_html(dataset1, result)
+    assert f"100 of the {total:,} correction points are drawn" in text
+    fig = islands(text)["fig-3d-data"]
+    ids = [i for t in fig["data"] if t.get("meta") in ("vertical", "horizontal")
+           for i in values(t, "customdata")]  # fmt: skip
+    assert len(ids) == 100
+    for point in result.front:
+        assert set(point.report.path[1:-1]) <= set(ids)
+        for leg in point.report.legs:
+            assert f"<td>{leg.target}</td>" in text
+    paths = [p["path"] for p in islands(text)["certificate"]["front"]]
+    assert paths == [list(p.report.path) for p in result.front]
+
+
+SELECTED = """
+() => {
+  const saw = document.getElementById("fig-sawtooth");
+  const owners = saw.layout.meta.owners;
+  const shown = owners.filter((o, i) => o !== -1 && saw.data[i].visible !== false);
+  const scene = document.getElementById("fig-3d");
+  return {
+    select: document.getElementById("path-select").value,
+    errors: [...new Set(shown)],
+    legs: [...document.querySelectorAll("div.legs[data-point]")]
+      .filter(d => !d.hidden).map(d => Number(d.dataset.point)),
+    widths: scene.data ? scene.data.filter(t => t.meta === "front point").map(t => t.line.width)
+                       : null,
+  };
+}
+"""
+"""Which path each view shows: the picker's value, the error figure's visible paths, the leg
+table shown, and the 3-D paths' line widths (the selected one wider)."""
+
+FRONT_POINT = """
+(index) => {
+  const d = document.getElementById("fig-front");
+  const trace = d._fullData.find(t => t.meta === "front point");
+  const xa = d._fullLayout.xaxis, ya = d._fullLayout.yaxis;
+  const box = d.querySelector(".nsewdrag").getBoundingClientRect();
+  return [box.left + xa.l2p(trace.x[index]), box.top + ya.l2p(trace.y[index])];
+}
+"""
+"""Where, in the page's pixels, the front figure draws its ``index``-th point."""
+
+
+@pytest.mark.skipif(NO_BROWSER is not None, reason=str(NO_BROWSER))
+def test_the_one_picker_drives_every_view(page):
+    """Choosing the second path shows its errors and its legs and draws it wider in the 3-D
+    view (made after the choice); a click on the first front point picks the first path in
+    every view, the picker included."""
+    path, result, _ = page
+    assert len(result.front) == 2
+    with browser.opened(path) as (tab, errors):
+        browser.open_view(tab, "tab-errors")
+        tab.select_option("#path-select", "1")
+        before_3d = tab.evaluate(SELECTED)
+        browser.open_view(tab, "tab-3d")
+        chosen = tab.evaluate(SELECTED)
+        browser.open_view(tab, "tab-errors")
+        tab.locator("#fig-front").scroll_into_view_if_needed()
+        x, y = tab.evaluate(FRONT_POINT, 0)
+        tab.mouse.move(x, y)
+        tab.mouse.click(x, y)
+        tab.wait_for_function("() => document.getElementById('path-select').value === '0'")
+        clicked = tab.evaluate(SELECTED)
+    assert errors == []
+    assert (before_3d["select"], before_3d["errors"], before_3d["legs"]) == ("1", [1], [1])
+    assert chosen == {"select": "1", "errors": [1], "legs": [1], "widths": [4, 9]}
+    assert clicked == {"select": "0", "errors": [0], "legs": [0], "widths": [9, 4]}
