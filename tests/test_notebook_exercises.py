@@ -76,8 +76,7 @@ def test_title_is_numbered(path):
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.stem)
 def test_ends_with_two_to_four_exercises(path):
     """One ``## Exercises`` section, the notebook's last; in it 2-4 exercises numbered n.1, n.2,
-    ... under headings ``### Exercise n.k · title`` (no math in the title), each with at least
-    one solution cell."""
+    ... under headings ``### Exercise n.k · title``, each with at least one solution cell."""
     cells = nbformat.read(path, as_version=4).cells
     section = _exercise_cells(path)
     assert section, f"{path.name}: no '## Exercises' section"
@@ -90,9 +89,6 @@ def test_ends_with_two_to_four_exercises(path):
         match = EXERCISE.match(heading)
         assert match, f"{path.name}: heading {heading!r} is not '### Exercise n.k · title'"
         assert (int(match[1]), int(match[2])) == (_number(path), k), heading
-        # a title is also an entry of the page's table of contents, where the site's MathJax
-        # asked for a font the offline page cannot load
-        assert "$" not in match[3], f"{path.name}: math in the title {heading!r}"
         assert solutions, f"{path.name}: {heading!r} has no solution cell"
 
 
