@@ -83,6 +83,30 @@ def suite_s() -> float:
     )
 
 
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+"""The teaching notebooks, whose run times docs/notebooks.md quotes."""
+
+
+def _notebook(path: Path) -> Callable[[], float]:
+    def run() -> float:
+        """One run through nbclient in a fresh kernel, from the notebooks folder, kernel start
+        included (as the suite and the site's build run it)."""
+        import nbclient
+        import nbformat
+
+        nb = nbformat.read(path, as_version=4)
+        began = time.perf_counter()
+        nbclient.NotebookClient(
+            nb,
+            timeout=900,
+            kernel_name="python3",
+            resources={"metadata": {"path": str(path.parent)}},
+        ).execute()
+        return time.perf_counter() - began
+
+    return run
+
+
 def _clone_docs() -> tuple[float, float]:
     """``make docs`` in a fresh clone of the committed tree: the first build (the set-up of
     ``.venv`` and the notebooks' execution included), then the next one (cached)."""
@@ -116,6 +140,12 @@ FIGURES: dict[str, tuple[str, str, Callable[[], float], str]] = {
                         ".runtime", _solve("milp", formulation="big-m"), "slow"),
     "tests_collected": ("count", "pytest --collect-only -q", tests_collected, "once"),
     "suite_s": ("s", "python -m pytest -n auto", suite_s, "suite"),
+    **{
+        f"notebook_{nb.name.split('-')[0]}_s": (
+            "s", f"nbclient: notebooks/{nb.name}", _notebook(nb), "once"
+        )
+        for nb in NOTEBOOKS
+    },
     "docs_fresh_s": ("s", "git clone; make docs (the first build)", _docs(0), "docs"),
     "docs_again_s": ("s", "make docs again in that clone", _docs(1), "docs"),
 }  # fmt: skip

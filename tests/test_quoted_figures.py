@@ -66,12 +66,29 @@ def _blocks(text: str) -> list[str]:
     return [b for b in re.split(r"\n\s*\n", prose) if b.strip()]
 
 
+def _timed_cells(block: str) -> list[str]:
+    """The numbers of a Markdown table's columns whose header gives a unit of time
+    ("runtime (s)")."""
+    rows = [r.strip().strip("|").split("|") for r in block.splitlines() if r.startswith("|")]
+    if len(rows) < 3:
+        return []
+    timed = [j for j, h in enumerate(rows[0]) if re.search(r"\((s|ms|min)\)", h)]
+    return [
+        f"{row[j].strip()} (column {rows[0][j].strip()!r})"
+        for row in rows[2:]
+        for j in timed
+        if j < len(row) and re.match(r"\s*\d", row[j])
+    ]
+
+
 def _unsourced(text: str) -> list[str]:
     found = []
     blocks = _blocks(text)
     for i, block in enumerate(blocks):
         named = SOURCE.search(block) or (i > 0 and SOURCE.search(blocks[i - 1]))
         plain = re.sub(r"\{\{[^}]*\}\}", "", block)
+        if not named:
+            found += _timed_cells(plain)
         for match in DURATION.finditer(plain):
             around = plain[max(0, match.start() - 60) : match.end() + 20]
             if named or SETTING.search(around):
@@ -112,9 +129,9 @@ def test_the_site_substitutes_only_known_figures():
 def test_the_source_was_written_by_its_script():
     """Each figure of docs/data/quoted.toml is one benchmarks/quoted.py measures, with the
     command, date and machine it was measured with."""
-    script = (ROOT / "benchmarks" / "quoted.py").read_text(encoding="utf-8")
+    script = _module("quoted_benchmark", ROOT / "benchmarks" / "quoted.py")
     for name, entry in quoted.entries().items():
-        assert f'"{name}": (' in script, name
+        assert name in script.FIGURES, name
         assert set(entry) == {"value", "unit", "command", "date", "machine", "load"}, name
         assert entry["unit"] in ("s", "count") and entry["value"] >= 0
 
@@ -141,3 +158,6 @@ def test_the_scan_finds_a_typed_duration():
     assert not _unsourced("Run with a 600 s time limit.")
     assert not _unsourced("The demo takes {{ demo_s }}.")
     assert not _unsourced("```\nruntime 1.05 s\n```")
+    table = "| run | runtime (s) |\n| --- | --- |\n| a | 3.2 |"
+    assert _unsourced(table) == ["3.2 (column 'runtime (s)')"]
+    assert not _unsourced("Measured by `benchmarks/x.py`:\n\n" + table)
