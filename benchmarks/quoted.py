@@ -89,19 +89,12 @@ NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
 def _notebook(path: Path) -> Callable[[], float]:
     def run() -> float:
-        """One run through nbclient in a fresh kernel, from the notebooks folder, kernel start
-        included (as the suite and the site's build run it)."""
-        import nbclient
-        import nbformat
+        """One run in a fresh kernel, from the notebooks folder, kernel start included, as the
+        site's build runs it (``docs/_ext/notebook_cache.py``: nbclient, the kernel over IPC)."""
+        import notebook_cache
 
-        nb = nbformat.read(path, as_version=4)
         began = time.perf_counter()
-        nbclient.NotebookClient(
-            nb,
-            timeout=900,
-            kernel_name="python3",
-            resources={"metadata": {"path": str(path.parent)}},
-        ).execute()
+        notebook_cache.executed(path, 900)
         return time.perf_counter() - began
 
     return run

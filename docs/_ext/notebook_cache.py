@@ -34,7 +34,7 @@ from nbclient.exceptions import CellExecutionError, CellTimeoutError
 from sphinx.errors import ExtensionError
 
 
-def _executed(path: Path, timeout: int | None) -> nbformat.NotebookNode:
+def executed(path: Path, timeout: int | None) -> nbformat.NotebookNode:
     """The notebook at ``path`` run top to bottom in a fresh kernel, from its folder."""
     from jupyter_client.manager import KernelManager
 
@@ -55,15 +55,15 @@ def _executed(path: Path, timeout: int | None) -> nbformat.NotebookNode:
     return nb
 
 
-def _store(cache: Any, path: Path, executed: nbformat.NotebookNode, seconds: float) -> None:
-    """Store the committed notebook with ``executed``'s outputs (the cache matches notebooks
+def _store(cache: Any, path: Path, ran: nbformat.NotebookNode, seconds: float) -> None:
+    """Store the committed notebook with ``ran``'s outputs (the cache matches notebooks
     by their code cells' source and metadata, to which the run added its timings)."""
     from jupyter_cache.base import CacheBundleIn
 
     stored = nbformat.read(path, as_version=4)
-    for cell, ran in zip(stored.cells, executed.cells):
+    for cell, done in zip(stored.cells, ran.cells):
         if cell.cell_type == "code":
-            cell.outputs, cell.execution_count = ran.outputs, ran.execution_count
+            cell.outputs, cell.execution_count = done.outputs, done.execution_count
     bundle = CacheBundleIn(stored, str(path), data={"execution_seconds": seconds})
     cache.cache_notebook_bundle(bundle, check_validity=False, overwrite=True)
 
@@ -93,7 +93,7 @@ def run_notebooks(app: Any, env: Any, docnames: list[str]) -> None:
         print(f"{head} running ...", end="", flush=True)
         start = time.perf_counter()
         try:
-            executed = _executed(path, app.config.nb_execution_timeout)
+            ran = executed(path, app.config.nb_execution_timeout)
         except (CellExecutionError, CellTimeoutError) as exc:
             print(" failed", flush=True)
             if app.config.nb_execution_raise_on_error:
@@ -103,7 +103,7 @@ def run_notebooks(app: Any, env: Any, docnames: list[str]) -> None:
         # the suite's workers store into the same SQLite file (tests/test_notebooks.py)
         with (folder.parent / f"{folder.name}.lock").open("w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
-            _store(cache, path, executed, seconds)
+            _store(cache, path, ran, seconds)
         print(f" {seconds:.1f} s", flush=True)
     sys.stdout.flush()
 
