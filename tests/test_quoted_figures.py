@@ -54,7 +54,7 @@ SOURCE = re.compile(r"benchmarks/\w+\.py|scripts/\w+\.py|measured (by|with) `[^`
 
 README_FIGURES = (
     "demo_s", "dataset1_label_s", "dataset1_milp_s", "dataset1_bigm_s", "tests_collected",
-    "docs_fresh_s", "docs_again_s",
+    "docs_fresh_s", "docs_again_s", "suite_s",
 )  # fmt: skip
 """The figures README.md quotes, each as its source's text."""
 
