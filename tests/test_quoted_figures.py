@@ -61,6 +61,11 @@ README_FIGURES = (
 PAGES = sorted(DOCS.glob("*.md")) + [ROOT / "README.md", ROOT / "notebooks" / "README.md"]
 
 
+def _as_written(figure: str) -> re.Pattern[str]:
+    """A figure's text as a page may wrap it: any run of white space where it has a space."""
+    return re.compile(r"\s+".join(re.escape(word) for word in figure.split(" ")))
+
+
 def _blocks(text: str) -> list[str]:
     """The page's prose blocks: code fences and directives left out, split at blank lines."""
     prose = re.sub(r"^(```|~~~).*?^\1\s*$", "", text, flags=re.S | re.M)
@@ -104,7 +109,7 @@ def test_every_quoted_duration_has_a_source(page):
     text = page.read_text(encoding="utf-8")
     if page.name == "README.md" and page.parent == ROOT:
         for name in README_FIGURES:
-            text = text.replace(quoted.texts()[name], "")
+            text = _as_written(quoted.texts()[name]).sub("", text)
     unsourced = _unsourced(text)
     assert not unsourced, "\n".join(unsourced)
 
@@ -114,7 +119,11 @@ def test_readme_quotes_the_source():
     fails here until README says it too."""
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
     texts = quoted.texts()
-    missing = [f"{name}: {texts[name]!r}" for name in README_FIGURES if texts[name] not in readme]
+    missing = [
+        f"{name}: {texts[name]!r}"
+        for name in README_FIGURES
+        if not _as_written(texts[name]).search(readme)
+    ]
     assert not missing, "README.md does not quote: " + ", ".join(missing)
 
 
