@@ -6,7 +6,6 @@ import importlib.metadata
 import json
 import os
 import re
-import shutil
 import sys
 from pathlib import Path
 
@@ -15,6 +14,8 @@ import pytest
 import uavplan
 from uavplan.cli import main
 from uavplan.compare import default_entries
+
+from wheels import built_wheel
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -137,19 +138,9 @@ def test_module_imports_first(module, processes):
 
 def test_installed_wheel_works_outside_the_repository(tmp_path, processes):
     """An installed wheel works anywhere, and nothing in the clone's root shadows it."""
-    wheels, site, src = tmp_path / "wheels", tmp_path / "site", tmp_path / "src"
-    # Build from a copy, so the build leaves nothing (build/, *.egg-info) in the source tree.
-    shutil.copytree(
-        ROOT,
-        src,
-        ignore=shutil.ignore_patterns(
-            ".venv", ".git", "build", "*.egg-info", "__pycache__", ".*_cache", ".hypothesis"
-        ),
-    )
+    site = tmp_path / "site"
+    wheel = built_wheel(tmp_path, processes)
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
-    build = ["wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(wheels), str(src)]
-    processes.run([*pip, *build], check=True, cwd=tmp_path, capture_output=True)
-    wheel = next(wheels.glob("uavplan-*.whl"))
     install = ["install", "--quiet", "--no-deps", "--target", str(site), str(wheel)]
     processes.run([*pip, *install], check=True, capture_output=True)
     assert {p.name for p in site.iterdir()} - {"bin"} == {"uavplan", "uavplan-0.1.0.dist-info"}

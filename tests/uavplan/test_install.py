@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -18,9 +17,10 @@ from processes import Processes
 
 import uavplan
 
+from wheels import built_wheel
+
 pytestmark = pytest.mark.slow  # a venv and pip's install of numpy, SciPy, pandas, HiGHS
 
-ROOT = Path(__file__).resolve().parents[2]
 
 DEPENDED_ON = r"""
 import importlib.metadata as md, json, re, sys
@@ -70,18 +70,8 @@ def _names(processes: Processes, python: Path) -> set[str]:
 def _install(tmp: Path, processes: Processes) -> Venv:
     """The wheel built from a copy of the clone, installed with its dependencies (from pip's
     cache or the registry) into a fresh venv under ``tmp``."""
-    src, wheels, root = tmp / "src", tmp / "wheels", tmp / "venv"
-    shutil.copytree(
-        ROOT,
-        src,
-        ignore=shutil.ignore_patterns(
-            ".venv", ".git", "build", "*.egg-info", "__pycache__", ".*_cache", ".hypothesis"
-        ),
-    )
-    pip = [sys.executable, "-m", "pip", "--disable-pip-version-check"]
-    build = ["wheel", "--quiet", "--no-deps", "--no-build-isolation", "-w", str(wheels)]
-    processes.run([*pip, *build, str(src)], check=True, cwd=tmp, capture_output=True)
-    wheel = next(wheels.glob("uavplan-*.whl"))
+    root = tmp / "venv"
+    wheel = built_wheel(tmp, processes)
     processes.run([sys.executable, "-m", "venv", str(root)], check=True, capture_output=True)
     python = root / "bin" / "python"
     before = _names(processes, python)
