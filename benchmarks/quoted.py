@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
+import functools
 import os
 import platform
 import re
@@ -100,6 +101,7 @@ def _notebook(path: Path) -> Callable[[], float]:
     return run
 
 
+@functools.cache
 def _clone_docs() -> tuple[float, float]:
     """``make docs`` in a fresh clone of the committed tree: the first build (the set-up of
     ``.venv`` and the notebooks' execution included), then the next one (cached)."""
@@ -111,16 +113,8 @@ def _clone_docs() -> tuple[float, float]:
     return first, again
 
 
-_DOCS: dict[str, float] = {}
-
-
 def _docs(which: int) -> Callable[[], float]:
-    def run() -> float:
-        if not _DOCS:
-            _DOCS["first"], _DOCS["again"] = _clone_docs()
-        return _DOCS["first" if which == 0 else "again"]
-
-    return run
+    return lambda: _clone_docs()[which]
 
 
 FIGURES: dict[str, tuple[str, str, Callable[[], float], str]] = {
